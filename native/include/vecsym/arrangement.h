@@ -1,0 +1,65 @@
+#pragma once
+/// Elements ─► Arrangements: centroid transformation spaces clustered in distance (or distance ÷
+/// size), redundancy removal, path connection, phantoms for mirrored pairs, scaling along a path
+/// and merging (paper §4.4–4.7).
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <2geom/path.h>
+
+#include "vecsym/elements.h"
+#include "vecsym/geometry.h"
+
+namespace vecsym {
+
+enum class ArrangementKind { kLinear, kCircular, kCurvilinear };
+enum class SpacingRule { kConstant, kProportional };
+const char* to_string(ArrangementKind kind);
+const char* to_string(SpacingRule rule);
+
+struct Arrangement {
+  std::string id_;                          ///< "a1", … (stable for the same input)
+  ArrangementKind kind_ = ArrangementKind::kCurvilinear;
+  std::vector<std::size_t> elements_;       ///< element indices in order along the path
+  bool closed_ = false;
+  SpacingRule rule_ = SpacingRule::kConstant;
+  double spacing_ = 0.0;                    ///< distance, or distance ÷ size for proportional
+  double scale_step_ = 1.0;                 ///< size ratio between consecutive elements
+  bool mirrored_ = false;                   ///< §4.5 mirrored pairs along the path
+  std::vector<std::pair<std::size_t, std::size_t>> pairs_;  ///< element indices of the pairs
+  Geom::Path path_;                         ///< smooth path through the centroids, root user space
+  std::vector<double> positions_;           ///< arc length along path_ of each entry of elements_
+  bool unwarped_ = false;                   ///< found after un-warping (§4.8)
+  std::vector<std::string> merged_from_;    ///< ids of arrangements merged into this one (§4.7)
+};
+
+struct ArrangementOptions {
+  /// Mean-shift window in the distance dimension as a fraction of scene size (paper §5: ~1/10).
+  double cluster_window_ = 0.1;
+  /// Relative tolerance on distance (and d/w) when assigning pairs to a cluster (default 0.1).
+  double distance_tolerance_ = 0.1;
+  /// Fewest elements in an arrangement (default 3).
+  int min_elements_ = 3;
+  /// Relative tolerance on the scale factor between consecutive elements (default 0.05).
+  double scale_tolerance_ = 0.05;
+  /// Largest turn (degrees) between consecutive steps of a path (default 60).
+  double max_turn_deg_ = 60.0;
+  /// Straightness (max deviation ÷ length) under which a row is `linear` (default 0.01).
+  double linear_tolerance_ = 0.01;
+  /// Circle fit residual ÷ radius under which a ring is `circular` (default 0.02).
+  double circular_tolerance_ = 0.02;
+  /// §4.7: merge arrangements with similar paths (Eq. 5).
+  bool merge_paths_ = true;
+  /// Eq. 5 threshold, as a fraction of the spacing (default 0.1).
+  double merge_tolerance_ = 0.1;
+  bool mirrored_ = true;      ///< §4.5 phantoms
+  bool scaling_ = true;       ///< §4.6
+};
+
+/// Arrangements of elements along paths (paper §4.4–4.7).
+std::vector<Arrangement> find_arrangements(const Elements& elements,
+                                           const ArrangementOptions& options = {},
+                                           double scene_size = 1.0);
+
+}  // namespace vecsym

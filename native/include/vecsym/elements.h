@@ -1,0 +1,71 @@
+#pragma once
+/// Matches ─► Elements: greedy element definition (paper §4.4, Eq. 3), classes of congruent
+/// elements, centroids (Eq. 4) and frames relative to each class prototype.
+#include <string>
+#include <vector>
+
+#include "vecsym/geometry.h"
+#include "vecsym/matching.h"
+#include "vecsym/sampling.h"
+#include "vecsym/scene.h"
+#include "vecsym/symmetry.h"
+
+namespace vecsym {
+
+/// Pose of an element relative to its class prototype: element = R(angle)·S(scale)·[mirror]·prototype.
+struct Frame {
+  double angle_deg_ = 0.0;
+  double scale_ = 1.0;
+  bool mirrored_ = false;
+};
+
+/// A contiguous range of samples [begin_, end_) inside one SampleRun (may wrap on closed runs:
+/// then end_ < begin_ means begin_..run end, run begin..end_).
+struct SampleRange {
+  std::size_t run_ = 0;
+  std::size_t begin_ = 0, end_ = 0;
+};
+
+struct Element {
+  std::vector<SampleRange> ranges_;   ///< the curves (runs of samples) that make up the element
+  std::vector<SourceRef> sources_;    ///< document nodes/subpaths it came from
+  Point centroid_;                    ///< Eq. 4, length weighted
+  double length_ = 0.0;               ///< total curve length
+  Geom::Rect bbox_;
+  double signature_min_ = 0.0, signature_max_ = 0.0;  ///< §4.4 centroid signature
+  Point normal_sum_;                  ///< §4.4: sum of sample normals
+  std::size_t class_ = 0;             ///< index into Elements::classes_
+  Frame frame_;                       ///< relative to the class prototype
+  Affine from_prototype_;             ///< maps the prototype onto this element
+  bool whole_subpaths_ = true;        ///< true when every range covers whole subpaths
+};
+
+struct ElementClass {
+  std::vector<std::size_t> elements_;  ///< indices into Elements::elements_
+  std::size_t prototype_ = 0;          ///< index of the prototype element
+};
+
+struct Elements {
+  std::vector<Element> elements_;
+  std::vector<ElementClass> classes_;
+};
+
+struct ElementOptions {
+  /// d_ε of Eq. 3 as a fraction of scene size (paper: 1/100).
+  double distance_tolerance_ = 0.01;
+  /// |E| > N / min_fraction_denominator_ (paper: N/3).
+  double min_fraction_ = 1.0 / 3.0;
+  /// Elements shorter than this fraction of the scene size are ignored (default 0.005).
+  double min_length_ = 0.005;
+  /// Bridge gaps between open ends (issue "paper's limits"): distance as fraction of scene
+  /// size (0 disables) and the largest angle between end tangent and gap direction (degrees).
+  double gap_distance_ = 0.0;
+  double gap_angle_ = 30.0;
+};
+
+/// Elements of the scene from the verified matches (paper §4.4).
+Elements find_elements(const Scene& scene, const Samples& samples,
+                       const std::vector<Match>& matches, const std::vector<Symmetry>& symmetries,
+                       const ElementOptions& options = {});
+
+}  // namespace vecsym

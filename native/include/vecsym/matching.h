@@ -1,0 +1,51 @@
+#pragma once
+/// Samples ─► Matches: signature-compatible sample pairs whose neighbourhoods agree under the
+/// pair's transform (paper §4.3, Eq. 2), each classified into one transformation space.
+#include <cstdint>
+#include <vector>
+
+#include "vecsym/geometry.h"
+#include "vecsym/sampling.h"
+
+namespace vecsym {
+
+enum class SymmetryType : std::uint8_t { kReflection, kRotation, kTranslation, kScaling };
+const char* to_string(SymmetryType type);
+
+/// One accepted correspondence p_i -> q_j (paper §3: T = (d, θ, φ, s)).
+struct Match {
+  std::uint32_t i_ = 0, j_ = 0;   ///< sample indices
+  SymmetryType type_ = SymmetryType::kTranslation;
+  Affine transform_;              ///< similarity mapping the neighbourhood of i onto that of j
+  double scale_ = 1.0;            ///< s (ratio of signatures; 1 for rigid types)
+  bool reversed_ = false;         ///< neighbour order reverses (i+k ↔ j−k)
+  bool corner_ = false;           ///< matched as corner features (issue "paper's limits")
+};
+
+struct MatchOptions {
+  /// ε_s, dimensionless: |s_i − s_j| · scene_size < ε_s… applied as a relative tolerance so that
+  /// scaling the drawing changes nothing (paper §4.2: 0.1).
+  double signature_tolerance_ = 0.1;
+  /// N_nb, neighbourhood size of the Eq. 2 test (paper §4.3: 10).
+  int neighbourhood_ = 10;
+  /// d_ε as a fraction of scene size (paper §4.3: 1/100).
+  double distance_tolerance_ = 0.01;
+  /// Most consecutive samples skipped by curvature-driven random skipping (paper §4.3: n = 10).
+  int max_skip_ = 10;
+  /// Seed of the skipping RNG (deterministic output).
+  std::uint64_t seed_ = 1;
+  /// |s − 1| below this counts as rigid (reflection/rotation/translation); above, scaling.
+  double rigid_scale_tolerance_ = 0.05;
+  /// Largest scale factor considered for scaling symmetries (default 8).
+  double max_scale_ = 8.0;
+  /// Candidates examined per sample at most (default 64), nearest signature first.
+  int max_candidates_ = 64;
+  bool reflection_ = true, rotation_ = true, translation_ = true, scaling_ = true;
+  /// Use corners (tangent discontinuities) as features for straight-line art.
+  bool corners_ = true;
+};
+
+/// Find all valid matches (paper §4.3). Deterministic for a given seed.
+std::vector<Match> match(const Samples& samples, const MatchOptions& options = {});
+
+}  // namespace vecsym

@@ -1,0 +1,43 @@
+#pragma once
+/// The whole detection: document → scene → samples → matches → symmetries → elements →
+/// arrangements. Each stage's options keep their documented defaults (the paper's values).
+#include <map>
+#include <string>
+#include <vector>
+
+#include "vecsym/arrangement.h"
+#include "vecsym/document.h"
+#include "vecsym/elements.h"
+#include "vecsym/matching.h"
+#include "vecsym/sampling.h"
+#include "vecsym/scene.h"
+#include "vecsym/symmetry.h"
+
+namespace vecsym {
+
+struct DetectOptions {
+  ScanOptions scan_;
+  SampleOptions sample_;
+  MatchOptions match_;
+  SymmetryOptions symmetry_;
+  ElementOptions element_;
+  ArrangementOptions arrangement_;
+  bool symmetries_ = true;     ///< report symmetries
+  bool arrangements_ = true;   ///< find elements and arrangements
+};
+
+struct Detection {
+  Scene scene_;
+  Samples samples_;
+  std::vector<Match> matches_;
+  std::vector<Symmetry> symmetries_;
+  Elements elements_;
+  std::vector<Arrangement> arrangements_;
+  /// Wall time per stage in milliseconds ("scan", "sample", "match", "symmetry", "elements",
+  /// "arrangements", "total").
+  std::map<std::string, double> timing_ms_;
+};
+
+Detection detect(const Document& document, const DetectOptions& options = {});
+
+}  // namespace vecsym

@@ -1,0 +1,71 @@
+#pragma once
+/// Scene ─► Samples: arc-length spaced points with normal, curvature signature, weight and
+/// line/corner flags (paper §4.1–4.2). Stored as a structure of arrays.
+#include <cstdint>
+#include <vector>
+
+#include "vecsym/geometry.h"
+#include "vecsym/scene.h"
+
+namespace vecsym {
+
+/// Sample flags (bit set).
+enum SampleFlag : std::uint8_t {
+  kLineFlag = 1,      ///< zero curvature (paper §4.2 LineFlag): no unique transform
+  kCornerFlag = 2,    ///< tangent discontinuity at this sample (a segment join that turns)
+};
+
+/// A maximal run of consecutive samples along one continuous subpath (one SceneCurve).
+struct SampleRun {
+  std::size_t begin_ = 0;    ///< first sample index
+  std::size_t end_ = 0;      ///< one past the last
+  std::size_t curve_ = 0;    ///< index into Scene::curves_
+  bool closed_ = false;      ///< samples wrap around (closed subpath)
+  double length_ = 0.0;      ///< arc length of the subpath
+  std::size_t size() const { return end_ - begin_; }
+};
+
+/// All samples of a scene, structure-of-arrays; index i is one sample in every array.
+struct Samples {
+  std::vector<double> x_, y_;        ///< position, root user space
+  std::vector<double> nx_, ny_;      ///< unit normal from the parametric curve (left of the tangent)
+  std::vector<double> curvature_;    ///< signed curvature, Eq. 1 (analytic, from derivatives)
+  std::vector<double> weight_;       ///< arc length this sample stands for (Eq. 4's w_j)
+  std::vector<double> arclen_;       ///< arc length from the start of its subpath
+  std::vector<double> turn_;         ///< turning angle at a corner (radians, signed); 0 elsewhere
+  std::vector<std::uint8_t> flags_;  ///< SampleFlag bits
+  std::vector<std::uint32_t> run_;   ///< index into runs_
+  std::vector<SampleRun> runs_;
+  double spacing_ = 0.0;             ///< d_s actually used, user units
+  SceneScale scale_;                 ///< scene size the fractions refer to
+
+  std::size_t size() const { return x_.size(); }
+  Point point(std::size_t i) const { return {x_[i], y_[i]}; }
+  Point normal(std::size_t i) const { return {nx_[i], ny_[i]}; }
+  /// Neighbour k steps along the run of sample i (wrapping on closed runs); -1 when off the end.
+  long neighbour(std::size_t i, long k) const;
+};
+
+struct SampleOptions {
+  /// d_s as a fraction of the scene size (paper §4.1: ~1/100).
+  double spacing_ = 0.01;
+  /// |curvature| · scene_size below this sets kLineFlag (dimensionless; default 1e-3).
+  double line_curvature_ = 1e-3;
+  /// Segment joins whose tangent turns by more than this (degrees, default 10) set kCornerFlag.
+  double corner_angle_ = 10.0;
+  /// Upper bound on the number of samples (default 4,000,000); spacing grows to respect it.
+  std::size_t max_samples_ = 4'000'000;
+};
+
+/// Place samples at equal arc length along every curve of the scene (paper §4.1–4.2).
+Samples sample(const Scene& scene, const SampleOptions& options = {});
+
+/// Samples of one curve at an explicit spacing (used when a scaled copy must be resampled at
+/// d_s·s, paper §4.3 "Scaling"). Appends to `out` as one run for `curve_index`.
+void sample_curve(const Geom::Path& path, std::size_t curve_index, double spacing,
+                  const SampleOptions& options, Samples& out);
+
+/// Curvature of a curve at time t from its derivatives (Eq. 1).
+double curvature_at(const Geom::Curve& curve, double t);
+
+}  // namespace vecsym

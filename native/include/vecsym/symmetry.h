@@ -1,0 +1,61 @@
+#pragma once
+/// Matches ─► transformation spaces ─► mean-shift ─► verified symmetries (paper §3, §4.3;
+/// Mitra et al. 2006 for clustering and patch growing).
+#include <string>
+#include <vector>
+
+#include "vecsym/geometry.h"
+#include "vecsym/matching.h"
+#include "vecsym/sampling.h"
+#include "vecsym/scene.h"
+
+namespace vecsym {
+
+/// A (node, subpaths) pair: which parts of the document a finding rests on.
+struct SourceRef {
+  std::size_t node_ = 0;           ///< index into Scene::nodes_
+  std::vector<int> subpaths_;      ///< sorted, unique
+};
+
+struct Symmetry {
+  SymmetryType type_ = SymmetryType::kReflection;
+  // reflection
+  Point axis_point_, axis_direction_;   ///< unit direction
+  // rotation and scaling
+  Point center_;
+  double angle_deg_ = 0.0;              ///< rotation angle, or the rotation part of a scaling
+  int order_ = 0;                       ///< n when angle = 360/n; 0 when not cyclic
+  double factor_ = 1.0;                 ///< scaling factor
+  // translation
+  Point vector_;
+  Affine transform_;                    ///< the symmetry as a map of the plane
+  std::vector<SourceRef> support_;      ///< nodes/subpaths the verified patches cover
+  std::vector<std::size_t> elements_;   ///< filled by the elements stage (indices)
+  std::vector<std::uint32_t> patch_a_, patch_b_;  ///< verified corresponding samples
+  double score_ = 0.0;                  ///< in [0,1]: supported fraction of the patches
+};
+
+struct SymmetryOptions {
+  /// Mean-shift bandwidths. Positions as fractions of scene size, angles in degrees.
+  double bandwidth_position_ = 0.02;
+  double bandwidth_angle_ = 3.0;
+  double bandwidth_log_scale_ = 0.05;
+  /// Clusters with fewer matches are dropped (default 4).
+  int min_cluster_size_ = 4;
+  /// Verified patches must cover at least this much arc length, as a fraction of scene size
+  /// (default 0.05).
+  double min_support_length_ = 0.05;
+  /// Score below which a candidate is rejected (default 0.3).
+  double min_score_ = 0.3;
+  /// Rotation order search: largest n tried (default 24) and angle tolerance in degrees.
+  int max_order_ = 24;
+  double order_tolerance_deg_ = 2.0;
+};
+
+/// Cluster the matches in four transformation spaces, verify each mode by growing patches,
+/// merge rotation multiples into cyclic orders and translation multiples into the base period.
+std::vector<Symmetry> detect_symmetries(const Scene& scene, const Samples& samples,
+                                        const std::vector<Match>& matches,
+                                        const SymmetryOptions& options = {});
+
+}  // namespace vecsym

@@ -1,0 +1,34 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One Catch2 executable per module test file (tests/test_<module>.cpp), sharing one main.
+add_library(vecsym_test_main STATIC test_main.cpp)
+target_link_libraries(vecsym_test_main PUBLIC Catch2::Catch2 vecsym_extension)
+target_include_directories(vecsym_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(vecsym_test_main PUBLIC
+  VECSYM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  VECSYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VECSYM_EXE="$<TARGET_FILE:vecsym>")
+
+file(GLOB VECSYM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+list(FILTER VECSYM_TEST_SOURCES EXCLUDE REGEX ".*/test_main\\.cpp$")
+file(GLOB VECSYM_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+if(VECSYM_TEST_SUPPORT)
+  target_sources(vecsym_test_main PRIVATE ${VECSYM_TEST_SUPPORT})
+endif()
+foreach(src ${VECSYM_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE vecsym_test_main)
+  vecsym_warnings(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
+endforeach()
+
+# End-to-end tests through real Inkscape and shell scripts (tests/e2e/*.sh).
+file(GLOB VECSYM_E2E CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.sh)
+foreach(script ${VECSYM_E2E})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME e2e:${name}
+           COMMAND bash ${script} $<TARGET_FILE:vecsym> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e-${name})
+  set_tests_properties(e2e:${name} PROPERTIES TIMEOUT 900)
+endforeach()
