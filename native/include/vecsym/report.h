@@ -18,11 +18,12 @@ std::string element_id(std::size_t index);
 std::string class_id(std::size_t index);
 std::string symmetry_id(std::size_t index);
 
-nlohmann::json make_report(const Detection& detection, const DetectOptions& options,
+nlohmann::ordered_json make_report(const Detection& detection, const DetectOptions& options,
                            const ReportOptions& report_options = {});
 
+/// Keys keep the contract's order (ordered_json).
 /// Serialise with fixed formatting (2-space indent, numbers rounded to 1e-6): byte-identical
 /// output for identical input.
-std::string dump_report(const nlohmann::json& report);
+std::string dump_report(const nlohmann::ordered_json& report);
 
 }  // namespace vecsym

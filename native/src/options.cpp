@@ -1,0 +1,93 @@
+// The single table of `vecsym detect` options (options.h). Names are the command-line names;
+// defaults are whatever the options structs are initialised with (the paper's values).
+#include "vecsym/options.h"
+
+namespace vecsym {
+namespace {
+
+template <class Options, class Visit>
+void visit_all(Options& o, Visit&& v) {
+  // What to detect.
+  v(OptionInfo{"symmetries", "report symmetries (paper §4.3)", &o.symmetries_});
+  v(OptionInfo{"arrangements", "find elements and arrangements (paper §4.4-4.7)", &o.arrangements_});
+  v(OptionInfo{"reflection", "look for mirror symmetries", &o.match_.reflection_});
+  v(OptionInfo{"rotation", "look for rotational symmetries", &o.match_.rotation_});
+  v(OptionInfo{"translation", "look for translational symmetries", &o.match_.translation_});
+  v(OptionInfo{"scaling", "look for scaling symmetries", &o.match_.scaling_});
+  v(OptionInfo{"corners", "use corners as features (straight-line art)", &o.match_.corners_});
+  // Reading the document.
+  v(OptionInfo{"max-use-depth", "longest chain of nested <use> followed", &o.scan_.max_use_depth_});
+  // Sampling (§4.1-4.2).
+  v(OptionInfo{"sample-spacing", "sample spacing d_s, fraction of scene size (paper: 1/100)",
+               &o.sample_.spacing_});
+  v(OptionInfo{"line-curvature", "|curvature| x scene size below which a sample is straight",
+               &o.sample_.line_curvature_});
+  v(OptionInfo{"corner-angle", "turn in degrees at a segment join that makes a corner",
+               &o.sample_.corner_angle_});
+  // Matching (§4.3).
+  v(OptionInfo{"signature-tolerance", "signature tolerance eps_s, dimensionless (paper: 0.1)",
+               &o.match_.signature_tolerance_});
+  v(OptionInfo{"neighbourhood", "neighbourhood size N_nb of the Eq. 2 test (paper: 10)",
+               &o.match_.neighbourhood_});
+  v(OptionInfo{"distance-tolerance", "distance tolerance d_eps, fraction of scene size (paper: 1/100)",
+               &o.match_.distance_tolerance_});
+  v(OptionInfo{"max-skip", "most samples skipped in a row (paper: 10)", &o.match_.max_skip_});
+  v(OptionInfo{"seed", "seed of the sample-skipping random generator", &o.match_.seed_});
+  v(OptionInfo{"rigid-scale-tolerance", "|s-1| below which a match is rigid",
+               &o.match_.rigid_scale_tolerance_});
+  v(OptionInfo{"max-scale", "largest scale factor considered", &o.match_.max_scale_});
+  v(OptionInfo{"max-candidates", "signature candidates examined per sample", &o.match_.max_candidates_});
+  // Symmetry clustering and verification.
+  v(OptionInfo{"bandwidth-position", "mean-shift bandwidth for positions, fraction of scene size",
+               &o.symmetry_.bandwidth_position_});
+  v(OptionInfo{"bandwidth-angle", "mean-shift bandwidth for angles, degrees", &o.symmetry_.bandwidth_angle_});
+  v(OptionInfo{"bandwidth-log-scale", "mean-shift bandwidth for log scale factors",
+               &o.symmetry_.bandwidth_log_scale_});
+  v(OptionInfo{"min-cluster-size", "fewest matches in a cluster", &o.symmetry_.min_cluster_size_});
+  v(OptionInfo{"min-support-length", "least verified arc length, fraction of scene size",
+               &o.symmetry_.min_support_length_});
+  v(OptionInfo{"min-score", "least verification score of a symmetry", &o.symmetry_.min_score_});
+  v(OptionInfo{"max-order", "largest rotation order tried", &o.symmetry_.max_order_});
+  v(OptionInfo{"order-tolerance", "angle tolerance in degrees for rotation orders",
+               &o.symmetry_.order_tolerance_deg_});
+  // Elements (§4.4).
+  v(OptionInfo{"element-tolerance", "d_eps of Eq. 3, fraction of scene size (paper: 1/100)",
+               &o.element_.distance_tolerance_});
+  v(OptionInfo{"element-min-fraction", "an element holds more than this fraction of its sequence (paper: 1/3)",
+               &o.element_.min_fraction_});
+  v(OptionInfo{"element-min-length", "shortest element, fraction of scene size", &o.element_.min_length_});
+  v(OptionInfo{"gap-distance", "bridge gaps up to this length, fraction of scene size (0: off)",
+               &o.element_.gap_distance_});
+  v(OptionInfo{"gap-angle", "largest angle in degrees between an end tangent and a bridged gap",
+               &o.element_.gap_angle_});
+  // Arrangements (§4.4-4.7).
+  v(OptionInfo{"cluster-window", "distance-space mean-shift window, fraction of scene size (paper: 1/10)",
+               &o.arrangement_.cluster_window_});
+  v(OptionInfo{"spacing-tolerance", "relative tolerance on spacing", &o.arrangement_.distance_tolerance_});
+  v(OptionInfo{"min-elements", "fewest elements in an arrangement", &o.arrangement_.min_elements_});
+  v(OptionInfo{"scale-tolerance", "relative tolerance on scale steps", &o.arrangement_.scale_tolerance_});
+  v(OptionInfo{"max-turn", "largest turn in degrees between steps of a path", &o.arrangement_.max_turn_deg_});
+  v(OptionInfo{"linear-tolerance", "deviation / length under which a row is linear",
+               &o.arrangement_.linear_tolerance_});
+  v(OptionInfo{"circular-tolerance", "circle-fit residual / radius under which a ring is circular",
+               &o.arrangement_.circular_tolerance_});
+  v(OptionInfo{"merge-paths", "merge arrangements along the same path (paper §4.7)",
+               &o.arrangement_.merge_paths_});
+  v(OptionInfo{"merge-tolerance", "Eq. 5 threshold, fraction of the spacing", &o.arrangement_.merge_tolerance_});
+  v(OptionInfo{"mirrored", "find mirrored pairs along paths (paper §4.5)", &o.arrangement_.mirrored_});
+  v(OptionInfo{"scaled", "find elements scaled along paths (paper §4.6)", &o.arrangement_.scaling_});
+}
+
+}  // namespace
+
+void for_each_option(DetectOptions& options, const std::function<void(const OptionInfo&)>& visit) {
+  visit_all(options, visit);
+}
+
+void for_each_option(const DetectOptions& options,
+                     const std::function<void(const OptionInfo&)>& visit) {
+  // The table takes addresses; visitors of a const DetectOptions only read through them.
+  visit_all(const_cast<DetectOptions&>(options), visit);
+}
+
+}  // namespace vecsym

@@ -1,0 +1,57 @@
+// detect(): the stages in the order of DESIGN.md's pipeline, each timed.
+#include "vecsym/pipeline.h"
+
+#include <chrono>
+
+namespace vecsym {
+namespace {
+
+class StageClock {
+ public:
+  explicit StageClock(std::map<std::string, double>& out) : out_(out), start_(now()), last_(start_) {}
+  void lap(const char* stage) {
+    auto t = now();
+    out_[stage] = ms(last_, t);
+    last_ = t;
+  }
+  void finish() { out_["total"] = ms(start_, now()); }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static Clock::time_point now() { return Clock::now(); }
+  static double ms(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  }
+  std::map<std::string, double>& out_;
+  Clock::time_point start_, last_;
+};
+
+}  // namespace
+
+Detection detect(const Document& document, const DetectOptions& options) {
+  Detection d;
+  StageClock clock(d.timing_ms_);
+  d.scene_ = scan(document, options.scan_);
+  clock.lap("scan");
+  if (d.scene_.curves_.empty() || !(d.scene_.size_ > 0)) {
+    clock.finish();
+    return d;
+  }
+  d.samples_ = sample(d.scene_, options.sample_);
+  clock.lap("sample");
+  d.matches_ = match(d.samples_, options.match_);
+  clock.lap("match");
+  d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, options.symmetry_);
+  clock.lap("symmetry");
+  if (options.arrangements_) {
+    d.elements_ = find_elements(d.scene_, d.samples_, d.matches_, d.symmetries_, options.element_);
+    clock.lap("elements");
+    d.arrangements_ = find_arrangements(d.elements_, options.arrangement_, d.scene_.size_);
+    clock.lap("arrangements");
+  }
+  if (!options.symmetries_) d.symmetries_.clear();
+  clock.finish();
+  return d;
+}
+
+}  // namespace vecsym

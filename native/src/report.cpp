@@ -1,0 +1,174 @@
+// Detection ─► JSON report, per shared/contract/REPORT.md.
+#include "vecsym/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <2geom/svg-path-writer.h>
+
+#include "vecsym/options.h"
+
+namespace vecsym {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+/// Numbers in the report are rounded to 1e-6 and never NaN, Inf or -0 (REPORT.md conventions).
+double clean(double v) {
+  if (!std::isfinite(v)) return 0.0;
+  double r = std::round(v * 1e6) / 1e6;
+  return r == 0.0 ? 0.0 : r;
+}
+
+json point(Point p) { return json::array({clean(p.x()), clean(p.y())}); }
+
+json sources(const Scene& scene, const std::vector<SourceRef>& refs) {
+  // Several scene nodes may share one id (a <use> instancing a group): merge per id, in order
+  // of first appearance.
+  std::vector<std::string> order;
+  std::map<std::string, std::set<int>> subpaths;
+  for (const SourceRef& r : refs) {
+    const std::string& id = scene.nodes_.at(r.node_).id_;
+    if (!subpaths.count(id)) order.push_back(id);
+    subpaths[id].insert(r.subpaths_.begin(), r.subpaths_.end());
+  }
+  json out = json::array();
+  for (const std::string& id : order) {
+    const auto& s = subpaths[id];
+    out.push_back({{"node", id}, {"subpaths", std::vector<int>(s.begin(), s.end())}});
+  }
+  return out;
+}
+
+json id_list(const std::vector<std::size_t>& indices, std::string (*make)(std::size_t)) {
+  json out = json::array();
+  for (std::size_t i : indices) out.push_back(make(i));
+  return out;
+}
+
+json parameters(const DetectOptions& options) {
+  json p = json::object();
+  for_each_option(options, [&](const OptionInfo& info) {
+    std::visit([&](auto* ref) {
+      using T = std::remove_pointer_t<decltype(ref)>;
+      if constexpr (std::is_same_v<T, double>) p[info.name_] = clean(*ref);
+      else p[info.name_] = *ref;
+    }, info.ref_);
+  });
+  json ids = json::array();
+  for (const std::string& id : options.scan_.ids_) ids.push_back(id);
+  p["id"] = ids;
+  return p;
+}
+
+json symmetry_json(const Scene& scene, const Symmetry& s, std::size_t index) {
+  json j = {{"id", symmetry_id(index)}, {"type", to_string(s.type_)}};
+  switch (s.type_) {
+    case SymmetryType::kReflection:
+      j["axis"] = {{"point", point(s.axis_point_)}, {"direction", point(s.axis_direction_)}};
+      break;
+    case SymmetryType::kRotation:
+      j["center"] = point(s.center_);
+      j["angle"] = clean(s.angle_deg_);
+      j["order"] = std::max(0, s.order_);
+      break;
+    case SymmetryType::kTranslation:
+      j["vector"] = point(s.vector_);
+      break;
+    case SymmetryType::kScaling:
+      j["center"] = point(s.center_);
+      j["factor"] = clean(s.factor_ > 0 ? s.factor_ : 1.0);
+      j["angle"] = clean(s.angle_deg_);
+      break;
+  }
+  j["support"] = sources(scene, s.support_);
+  j["elements"] = id_list(s.elements_, element_id);
+  j["score"] = clean(s.score_);
+  return j;
+}
+
+json element_json(const Scene& scene, const Element& e, std::size_t index) {
+  return {{"id", element_id(index)},
+          {"class", class_id(e.class_)},
+          {"centroid", point(e.centroid_)},
+          {"length", clean(e.length_)},
+          {"bbox", json::array({clean(e.bbox_.left()), clean(e.bbox_.top()), clean(e.bbox_.right()),
+                                clean(e.bbox_.bottom())})},
+          {"frame", {{"angle", clean(e.frame_.angle_deg_)},
+                     {"scale", clean(e.frame_.scale_ > 0 ? e.frame_.scale_ : 1.0)},
+                     {"mirrored", e.frame_.mirrored_}}},
+          {"sources", sources(scene, e.sources_)}};
+}
+
+json arrangement_json(const Arrangement& a) {
+  json pairs = json::array();
+  for (auto [x, y] : a.pairs_) pairs.push_back({element_id(x), element_id(y)});
+  json merged = json::array();
+  for (const std::string& id : a.merged_from_) merged.push_back(id);
+  return {{"id", a.id_},
+          {"kind", to_string(a.kind_)},
+          {"elements", id_list(a.elements_, element_id)},
+          {"closed", a.closed_},
+          {"spacing", {{"rule", to_string(a.rule_)}, {"value", clean(a.spacing_)}}},
+          {"scale_step", clean(a.scale_step_ > 0 ? a.scale_step_ : 1.0)},
+          {"mirrored", a.mirrored_},
+          {"pairs", pairs},
+          {"path", a.path_.empty() ? std::string() : Geom::write_svg_path(Geom::PathVector(a.path_), 8)},
+          {"unwarped", a.unwarped_},
+          {"merged_from", merged}};
+}
+
+}  // namespace
+
+std::string element_id(std::size_t index) { return "e" + std::to_string(index + 1); }
+std::string class_id(std::size_t index) { return "c" + std::to_string(index + 1); }
+std::string symmetry_id(std::size_t index) { return "s" + std::to_string(index + 1); }
+
+json make_report(const Detection& d, const DetectOptions& options, const ReportOptions& report_options) {
+  const Scene& scene = d.scene_;
+  json doc = {{"viewBox", nullptr}, {"scene_size", clean(scene.size_)}};
+  if (scene.viewbox_) {
+    const auto& v = *scene.viewbox_;
+    doc["viewBox"] = json::array({clean(v[0]), clean(v[1]), clean(v[2]), clean(v[3])});
+  }
+  const SkipCounts& k = scene.skipped_;
+  doc["skipped"] = {{"text", k.text_}, {"hidden", k.hidden_}, {"not_rendered", k.not_rendered_},
+                    {"non_finite", k.non_finite_}, {"bad_path_data", k.bad_path_data_},
+                    {"use_limit", k.use_limit_}, {"images", k.images_}};
+  doc["curves"] = scene.curves_.size();
+  doc["samples"] = d.samples_.size();
+  doc["matches"] = d.matches_.size();
+
+  json report = {{"format", "vecsym-report"}, {"version", 1}, {"generator", "vecsym " VECSYM_VERSION},
+                 {"document", doc}, {"parameters", parameters(options)}};
+  if (report_options.timing_) {
+    json t = json::object();
+    for (const auto& [stage, ms] : d.timing_ms_) t[stage] = std::max(0.0, clean(ms));
+    report["timing_ms"] = t;
+  }
+  json elements = json::array();
+  for (std::size_t i = 0; i < d.elements_.elements_.size(); ++i)
+    elements.push_back(element_json(scene, d.elements_.elements_[i], i));
+  json classes = json::array();
+  for (std::size_t i = 0; i < d.elements_.classes_.size(); ++i) {
+    const ElementClass& c = d.elements_.classes_[i];
+    classes.push_back({{"id", class_id(i)}, {"prototype", element_id(c.prototype_)},
+                       {"elements", id_list(c.elements_, element_id)}});
+  }
+  json symmetries = json::array();
+  for (std::size_t i = 0; i < d.symmetries_.size(); ++i)
+    symmetries.push_back(symmetry_json(scene, d.symmetries_[i], i));
+  json arrangements = json::array();
+  for (const Arrangement& a : d.arrangements_) arrangements.push_back(arrangement_json(a));
+  report["elements"] = elements;
+  report["classes"] = classes;
+  report["symmetries"] = symmetries;
+  report["arrangements"] = arrangements;
+  return report;
+}
+
+std::string dump_report(const json& report) { return report.dump(2) + "\n"; }
+
+}  // namespace vecsym
