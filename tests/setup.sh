@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The README's two commands:
+#   bash tests/setup.sh example   install dependencies, build, run vecsym on the bundled example
+#   bash tests/setup.sh test      install dependencies, build, run the whole test suite (ctest)
+# Options through the environment: BUILD_DIR (default build), VECSYM_SANITIZE=1 adds an
+# ASan+UBSan build that runs the tests too.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-test}
+build=${BUILD_DIR:-build}
+
+packages=(cmake ninja-build g++ pkg-config
+  lib2geom-dev libglib2.0-dev libcairo2-dev libgsl-dev libdouble-conversion-dev
+  libpugixml-dev libeigen3-dev libboost-dev nlohmann-json3-dev libcli11-dev catch2)
+if [ "$mode" = test ]; then
+  packages+=(inkscape xvfb xauth librsvg2-bin imagemagick libxml2-utils python3-jsonschema openclipart-svg
+             clang libclang-rt-14-dev)
+fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build "$build" -j"$jobs"
+
+case "$mode" in
+  example)
+    "$build/vecsym" detect --format=json tests/data/examples/leaves.svg
+    ;;
+  test)
+    ctest --test-dir "$build" --output-on-failure -j"$jobs"
+    if [ "${VECSYM_SANITIZE:-0}" = 1 ]; then
+      cmake -S . -B "$build-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DVECSYM_SANITIZE=ON -DVECSYM_BENCH=OFF >/dev/null
+      cmake --build "$build-asan" -j"$jobs"
+      ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+        ctest --test-dir "$build-asan" --output-on-failure -j"$jobs" -LE slow
+    fi
+    ;;
+  *) echo "usage: bash tests/setup.sh example|test" >&2; exit 2 ;;
+esac
