@@ -12,7 +12,6 @@
 #include <2geom/svg-path-writer.h>
 #include <2geom/transforms.h>
 
-#include "vecsym/document.h"
 
 namespace vecsym::testing {
 namespace {
@@ -403,12 +402,6 @@ SymmetryScore score_symmetries(const GeneratedScene& truth, const Detection& d) 
       if (same_symmetry(t, s, size)) { ++score.correct_[k]; break; }
   }
   return score;
-}
-
-Detection run_detect(const std::string& svg, const DetectOptions& options) {
-  auto doc = load_document(svg);
-  if (!doc) throw std::runtime_error("generated scene does not load: " + doc.error().message_);
-  return detect(*doc, options);
 }
 
 }  // namespace vecsym::testing

@@ -1,0 +1,51 @@
+#pragma once
+/// Un-warping the space around an arrangement path (paper §4.8): x is the arc length of the
+/// closest point on the path from its head, y the signed distance to the path. Detection runs
+/// again in the straightened space and what it finds is mapped back into the document.
+#include <vector>
+
+#include <2geom/path.h>
+
+#include "vecsym/geometry.h"
+#include "vecsym/scene.h"
+
+namespace vecsym {
+
+/// The arc-length frame of a path: maps the plane near the path to (arc length, signed
+/// distance) and back. Beyond the ends the path is extended along its end tangents.
+class PathFrame {
+ public:
+  /// `step` is the spacing of the dense polyline that stands for the path (user units).
+  PathFrame(const Geom::Path& path, double step);
+  /// (s, d): arc length of the closest point and signed distance (positive to the left of the
+  /// direction of travel, i.e. along the normal (−t.y, t.x)).
+  Point to_straight(Point p) const;
+  /// The inverse map: the point at arc length s, distance d.
+  Point to_plane(Point straight) const;
+  /// Unit tangent at arc length s (constant beyond the ends).
+  Point tangent(double s) const;
+  double length() const { return arclen_.empty() ? 0.0 : arclen_.back(); }
+
+ private:
+  std::vector<Point> points_;
+  std::vector<double> arclen_;
+  struct Index;
+  std::shared_ptr<const Index> index_;  ///< rtree over the polyline's segments
+  std::size_t segment_at(double s) const;
+};
+
+struct UnwarpOptions {
+  /// Half width of the band around the path whose curves are straightened, as a multiple of
+  /// the mean element size of the arrangement (default 1.5: about one element either side).
+  double band_ = 1.5;
+  /// Dense-point spacing used to carry curves into straightened space, as a fraction of the
+  /// sample spacing (default 1/3).
+  double resolution_ = 1.0 / 3.0;
+};
+
+/// The curves of `scene` within `band` of the path, carried into the path's straightened space
+/// as smooth curves (Catmull-Rom through dense mapped points). Curves keep node_ and subpath_;
+/// scene size and tolerances stay those of the input scene.
+Scene unwarp_scene(const Scene& scene, const PathFrame& frame, double band, double step);
+
+}  // namespace vecsym
