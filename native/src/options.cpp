@@ -10,6 +10,10 @@ void visit_all(Options& o, Visit&& v) {
   // What to detect.
   v(OptionInfo{"symmetries", "report symmetries (paper §4.3)", &o.symmetries_});
   v(OptionInfo{"arrangements", "find elements and arrangements (paper §4.4-4.7)", &o.arrangements_});
+  v(OptionInfo{"unwarp", "detect again around each arrangement path, straightened (paper §4.8)",
+               &o.unwarping_});
+  v(OptionInfo{"unwarp-band", "half width of the straightened band, in element sizes",
+               &o.unwarp_.band_});
   v(OptionInfo{"reflection", "look for mirror symmetries", &o.match_.reflection_});
   v(OptionInfo{"rotation", "look for rotational symmetries", &o.match_.rotation_});
   v(OptionInfo{"translation", "look for translational symmetries", &o.match_.translation_});

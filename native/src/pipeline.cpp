@@ -48,6 +48,10 @@ Detection detect(const Document& document, const DetectOptions& options) {
     clock.lap("elements");
     d.arrangements_ = find_arrangements(d.elements_, options.arrangement_, d.scene_.size_);
     clock.lap("arrangements");
+    if (options.unwarping_) {
+      detect_unwarped(d, options);
+      clock.lap("unwarp");
+    }
   }
   if (!options.symmetries_) d.symmetries_.clear();
   clock.finish();

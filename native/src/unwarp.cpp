@@ -1,6 +1,8 @@
 // Un-warping around a path (paper §4.8): PathFrame and the straightened scene.
 #include "vecsym/unwarp.h"
 
+#include "vecsym/smooth_path.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -122,27 +124,6 @@ Point PathFrame::to_plane(Point q) const {
   return base + n * q.y();
 }
 
-namespace {
-
-/// Smooth curve through points (centripetal-free uniform Catmull-Rom as cubic Béziers).
-Geom::Path catmull_rom(const std::vector<Point>& p, bool closed) {
-  Geom::Path path(p.front());
-  const std::size_t n = p.size();
-  const std::size_t segs = closed ? n : n - 1;
-  for (std::size_t i = 0; i < segs; ++i) {
-    auto at = [&](long k) {
-      if (closed) return p[static_cast<std::size_t>((k % long(n) + long(n)) % long(n))];
-      return p[static_cast<std::size_t>(std::clamp<long>(k, 0, long(n) - 1))];
-    };
-    Point p0 = at(long(i) - 1), p1 = at(long(i)), p2 = at(long(i) + 1), p3 = at(long(i) + 2);
-    path.appendNew<Geom::CubicBezier>(p1 + (p2 - p0) / 6.0, p2 - (p3 - p1) / 6.0, p2);
-  }
-  path.close(closed);
-  return path;
-}
-
-}  // namespace
-
 Scene unwarp_scene(const Scene& scene, const PathFrame& frame, double band, double step) {
   Scene out;
   out.nodes_ = scene.nodes_;
@@ -164,12 +145,12 @@ Scene unwarp_scene(const Scene& scene, const PathFrame& frame, double band, doub
     const bool all_inside = std::all_of(inside.begin(), inside.end(), [](bool b) { return b; });
     if (curve.closed_ && all_inside && mapped.size() > 4) {
       mapped.pop_back();  // the closing point repeats the first
-      out.curves_.push_back({catmull_rom(mapped, true), curve.node_, curve.subpath_, true});
+      out.curves_.push_back({catmull_rom_path(mapped, true), curve.node_, curve.subpath_, true});
       continue;
     }
     std::vector<Point> run;
     auto flush = [&] {
-      if (run.size() >= 4) out.curves_.push_back({catmull_rom(run, false), curve.node_, curve.subpath_, false});
+      if (run.size() >= 4) out.curves_.push_back({catmull_rom_path(run, false), curve.node_, curve.subpath_, false});
       run.clear();
     };
     for (std::size_t k = 0; k < mapped.size(); ++k) {

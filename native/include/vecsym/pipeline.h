@@ -12,6 +12,7 @@
 #include "vecsym/sampling.h"
 #include "vecsym/scene.h"
 #include "vecsym/symmetry.h"
+#include "vecsym/unwarp.h"
 
 namespace vecsym {
 
@@ -22,8 +23,10 @@ struct DetectOptions {
   SymmetryOptions symmetry_;
   ElementOptions element_;
   ArrangementOptions arrangement_;
+  UnwarpOptions unwarp_;
   bool symmetries_ = true;     ///< report symmetries
   bool arrangements_ = true;   ///< find elements and arrangements
+  bool unwarping_ = true;      ///< §4.8: detect again in the straightened space around each path
 };
 
 struct Detection {
@@ -39,5 +42,10 @@ struct Detection {
 };
 
 Detection detect(const Document& document, const DetectOptions& options = {});
+
+/// Paper §4.8, the last stage: for each arrangement found so far, straighten the band around
+/// its path, run sampling, matching, symmetries, elements and arrangements there, and append
+/// what is new (mapped back into the document) to `detection` with `unwarped_ = true`.
+void detect_unwarped(Detection& detection, const DetectOptions& options);
 
 }  // namespace vecsym
