@@ -51,7 +51,12 @@ struct ScanOptions {
   /// Most curves taken from one document (default 2,000,000); the rest is counted in use_limit_.
   std::size_t max_curves_ = 2'000'000;
   /// Deepest element nesting walked (default 100,000); walking is iterative, never recursive.
+  /// Deeper subtrees are counted in not_rendered_.
   std::size_t max_depth_ = 100'000;
+  /// Most elements instantiated through `<use>` in total (default 1,000,000). Bounds the work of
+  /// `<use>` chains that multiply (10 uses of 10 uses of …) even when they draw nothing; once
+  /// reached, further `<use>` references are cut and counted in use_limit_.
+  std::size_t max_use_elements_ = 1'000'000;
 };
 
 struct Scene {
