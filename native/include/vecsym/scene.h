@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <2geom/path.h>
+#include <2geom/pathvector.h>
 #include <pugixml.hpp>
 
 #include "vecsym/document.h"
