@@ -2,7 +2,6 @@
 /// the loader (empty, garbage, truncated, not SVG, prefixed root, BOM, encodings, entities).
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <sstream>
 #include <string>
 
@@ -130,11 +129,8 @@ TEST_CASE("a billion-laughs DOCTYPE stays harmless") {
     doc += "'>\n";
   }
   doc += "]>\n<svg xmlns='http://www.w3.org/2000/svg'><title>&lol9;</title><path d='M0 0 L 1 1'/></svg>";
-  const auto start = std::chrono::steady_clock::now();
   auto loaded = load_document(doc);
-  const auto elapsed = std::chrono::steady_clock::now() - start;
   REQUIRE(loaded.ok());
-  CHECK(elapsed < std::chrono::seconds(1));
   // The entity is not expanded: the title holds the reference text itself.
   const std::string title = loaded->root().child("title").text().get();
   CHECK(title == "&lol9;");

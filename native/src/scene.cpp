@@ -134,6 +134,7 @@ class Walker {
 
   Scene run() {
     const pugi::xml_node root = document_.root();
+    scene_.document_ = document_;
     if (!root) return std::move(scene_);
     index_ids(root);
     scene_.viewbox_ = svg::parse_viewbox(root.attribute("viewBox").value());
@@ -202,12 +203,32 @@ class Walker {
     std::string_view name = node.name();
     const std::size_t colon = name.find(':');
     const std::string_view prefix = colon == std::string_view::npos ? "" : name.substr(0, colon);
+    const std::string* uri = namespace_uri(prefix, scope);
+    if (!uri) return prefix.empty();
+    return *uri == kSvgNamespace || (prefix.empty() && uri->empty());
+  }
+
+  /// The uri bound to `prefix` in `scope`, or nullptr.
+  const std::string* namespace_uri(std::string_view prefix, int scope) const {
     for (int s = scope; s >= 0; s = scopes_[s].parent_) {
-      for (const auto& [p, uri] : scopes_[s].declarations_) {
-        if (p == prefix) return uri == kSvgNamespace || (prefix.empty() && uri.empty());
-      }
+      for (const auto& [p, uri] : scopes_[s].declarations_)
+        if (p == prefix) return &uri;
     }
-    return prefix.empty();
+    return nullptr;
+  }
+
+  /// vecsym's overlay layer from an earlier run (`vecsym:role="overlay"`, DESIGN.md "SVG written
+  /// back"), whatever prefix the document binds to urn:vecsym:1.
+  bool is_overlay(pugi::xml_node node, int scope) const {
+    for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) {
+      std::string_view name = a.name();
+      const std::size_t colon = name.find(':');
+      if (colon == std::string_view::npos || name.substr(colon + 1) != "role") continue;
+      if (std::string_view(a.value()) != "overlay") continue;
+      const std::string* uri = namespace_uri(name.substr(0, colon), scope);
+      if (uri && *uri == kVecsymNamespace) return true;
+    }
+    return false;
   }
 
   /// Viewport of the root: its viewBox, else its width and height, else 100 × 100.
@@ -250,6 +271,9 @@ class Walker {
   void visit(Frame& frame) {
     const pugi::xml_node n = frame.node_;
     if (n.type() != pugi::node_element) return;
+    if (!frame.instance_ && !frame.selected_ && !selection_.empty()) {
+      if (pugi::xml_attribute id = n.attribute("id"); id && selection_.count(id.value())) frame.selected_ = true;
+    }
     if (frame.depth_ > options_.max_depth_) {
       count(frame, &SkipCounts::not_rendered_);
       return;
@@ -265,8 +289,9 @@ class Walker {
     }
     const std::string_view name = local_name(n);
     const bool is_root = n == document_.root() && !frame.use_target_;
-    if (!frame.instance_ && !frame.selected_ && !selection_.empty()) {
-      if (pugi::xml_attribute id = n.attribute("id"); id && selection_.count(id.value())) frame.selected_ = true;
+    if (is_overlay(n, scope)) {
+      count(frame, &SkipCounts::not_rendered_);  // what vecsym drew last time is not artwork
+      return;
     }
     if (svg::display_none(n) && !(name == "symbol" && frame.use_target_)) {
       count(frame, &SkipCounts::hidden_);

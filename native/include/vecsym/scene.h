@@ -37,7 +37,8 @@ struct SceneNode {
 struct SkipCounts {
   int text_ = 0;          ///< text, tspan, textPath, flowRoot
   int hidden_ = 0;        ///< display:none / visibility:hidden subtrees
-  int not_rendered_ = 0;  ///< defs (outside use), clipPath, mask, marker, pattern, metadata, …
+  int not_rendered_ = 0;  ///< defs (outside use), clipPath, mask, marker, pattern, metadata,
+                          ///< foreign elements, vecsym's own overlay layer, subtrees past max_depth_
   int non_finite_ = 0;    ///< geometry with NaN/Inf coordinates or a singular transform
   int bad_path_data_ = 0; ///< path data with an error (the part before it is used)
   int use_limit_ = 0;     ///< `use` references cut by a cycle or the instance limit
@@ -61,6 +62,9 @@ struct ScanOptions {
 };
 
 struct Scene {
+  /// The document scanned. SceneNode::xml_/instance_ point into it; holding it here keeps them
+  /// valid for as long as the Scene lives (Document copies share the parsed tree).
+  Document document_;
   std::vector<SceneCurve> curves_;
   std::vector<SceneNode> nodes_;
   Geom::OptRect bbox_;                             ///< of all curves
