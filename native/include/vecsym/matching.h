@@ -26,7 +26,7 @@ struct MatchOptions {
   /// ε_s, dimensionless: |s_i − s_j| · scene_size < ε_s… applied as a relative tolerance so that
   /// scaling the drawing changes nothing (paper §4.2: 0.1).
   double signature_tolerance_ = 0.1;
-  /// N_nb, neighbourhood size of the Eq. 2 test (paper §4.3: 10).
+  /// N_nb, neighbourhood size of the Eq. 2 test (paper §4.3: 10); at most 62.
   int neighbourhood_ = 10;
   /// d_ε as a fraction of scene size (paper §4.3: 1/100).
   double distance_tolerance_ = 0.01;
@@ -36,6 +36,9 @@ struct MatchOptions {
   std::uint64_t seed_ = 1;
   /// |s − 1| below this counts as rigid (reflection/rotation/translation); above, scaling.
   double rigid_scale_tolerance_ = 0.05;
+  /// Rigid matches rotating by less than this (degrees, default 1) count as translations (§3:
+  /// "normal vectors have the same orientation").
+  double translation_angle_deg_ = 1.0;
   /// Largest scale factor considered for scaling symmetries (default 8).
   double max_scale_ = 8.0;
   /// Candidates examined per sample at most (default 64), nearest signature first.

@@ -30,8 +30,14 @@ struct Samples {
   std::vector<double> x_, y_;        ///< position, root user space
   std::vector<double> nx_, ny_;      ///< unit normal from the parametric curve (left of the tangent)
   std::vector<double> curvature_;    ///< signed curvature, Eq. 1 (analytic, from derivatives)
+  /// dκ/ds, analytic from third derivatives. |dκ/ds|/κ² is invariant under similarity and indexes
+  /// scaling candidates (paper §4.3 "Scaling").
+  std::vector<double> curvature_slope_;
   std::vector<double> weight_;       ///< arc length this sample stands for (Eq. 4's w_j)
-  std::vector<double> arclen_;       ///< arc length from the start of its subpath
+  /// Arc length from the first sample of its run: the subpath start for open subpaths; for closed
+  /// ones the run starts at a corner or, without corners, at the point of largest |curvature|,
+  /// so that congruent shapes get congruent samples whichever node their path data starts at.
+  std::vector<double> arclen_;
   std::vector<double> turn_;         ///< turning angle at a corner (radians, signed); 0 elsewhere
   std::vector<std::uint8_t> flags_;  ///< SampleFlag bits
   std::vector<std::uint32_t> run_;   ///< index into runs_
@@ -44,6 +50,10 @@ struct Samples {
   Point normal(std::size_t i) const { return {nx_[i], ny_[i]}; }
   /// Neighbour k steps along the run of sample i (wrapping on closed runs); -1 when off the end.
   long neighbour(std::size_t i, long k) const;
+  /// Position on the run of sample i at arc distance `offset` from it (negative: backwards),
+  /// by cubic Hermite interpolation between samples (positions and tangents). Wraps on closed
+  /// runs; false when it falls off an open run. Used to resample a curve at d_s·s (§4.3).
+  bool point_along(std::size_t i, double offset, Point& out) const;
 };
 
 struct SampleOptions {
@@ -58,6 +68,10 @@ struct SampleOptions {
 };
 
 /// Place samples at equal arc length along every curve of the scene (paper §4.1–4.2).
+/// Each subpath is cut at its corners (tangent discontinuities) and every piece between corners
+/// gets round(length / d_s) equal intervals, so corners always carry a sample (kCornerFlag,
+/// turn_, normal along the bisector) and sample positions do not depend on how the curve is
+/// split into segments.
 Samples sample(const Scene& scene, const SampleOptions& options = {});
 
 /// Samples of one curve at an explicit spacing (used when a scaled copy must be resampled at

@@ -36,6 +36,9 @@ struct Symmetry {
 };
 
 struct SymmetryOptions {
+  /// d_ε of the verification (patch growing): a mapped sample must land this close to a sample
+  /// of the art, as a fraction of scene size (paper §4.3: 1/100).
+  double distance_tolerance_ = 0.01;
   /// Mean-shift bandwidths. Positions as fractions of scene size, angles in degrees.
   double bandwidth_position_ = 0.02;
   double bandwidth_angle_ = 3.0;

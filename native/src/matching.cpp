@@ -1,0 +1,382 @@
+/// Samples ─► Matches (paper §4.3): signature index, curvature-driven random skipping, the
+/// neighbourhood test of Eq. 2, and classification into the four transformation spaces.
+#include "vecsym/matching.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+
+#include "transform_fit.h"
+
+namespace vecsym {
+
+const char* to_string(SymmetryType type) {
+  switch (type) {
+    case SymmetryType::kReflection: return "reflection";
+    case SymmetryType::kRotation: return "rotation";
+    case SymmetryType::kTranslation: return "translation";
+    case SymmetryType::kScaling: return "scaling";
+  }
+  return "unknown";
+}
+
+namespace {
+
+/// Uniform double in [0, 1) from 53 random bits (portable, unlike std distributions).
+double uniform01(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
+
+/// One entry of a signature index: the key and the sample.
+struct Keyed {
+  double key_;
+  std::uint32_t index_;
+  bool operator<(const Keyed& o) const {
+    return key_ < o.key_ || (key_ == o.key_ && index_ < o.index_);
+  }
+};
+
+/// A candidate transform from one pair before the neighbourhood test: x ↦ M·(x − p) + q.
+struct Hypothesis {
+  double m_[4];      ///< linear part, row-major (m00 m01 m10 m11)
+  bool mirrored_ = false;
+  double scale_ = 1.0;
+  int direction_ = 1;  ///< +1: neighbour i+k ↔ j+k; −1: i+k ↔ j−k
+};
+
+class Matcher {
+ public:
+  Matcher(const Samples& samples, const MatchOptions& options)
+      : s_(samples), o_(options), size_(samples.scale_.scene_size_ > 0 ? samples.scale_.scene_size_ : 1.0) {
+    eps_ = o_.distance_tolerance_ * size_;
+    half_ = std::clamp(o_.neighbourhood_ / 2, 1, 31);
+  }
+
+  std::vector<Match> run() {
+    classify_samples();
+    build_indices();
+    std::vector<Match> out;
+    std::mt19937_64 rng(o_.seed_);
+    for (const SampleRun& run : s_.runs_) {
+      int skipped = 0;
+      for (std::size_t i = run.begin_; i < run.end_; ++i) {
+        if (!usable_[i]) continue;
+        // Curvature-driven random skipping (§4.3): keep with probability ~ normalised curvature,
+        // never more than max_skip_ in a row. Corners are rare and always kept.
+        const double r = uniform01(rng);
+        if (!corner_[i] && r > keep_probability(i) && skipped < o_.max_skip_) {
+          ++skipped;
+          continue;
+        }
+        skipped = 0;
+        match_source(static_cast<std::uint32_t>(i), out);
+      }
+    }
+    return out;
+  }
+
+ private:
+  const Samples& s_;
+  const MatchOptions& o_;
+  double size_;
+  double eps_;
+  int half_;
+  std::vector<char> usable_, corner_;
+  std::vector<Point> feature_;        ///< unit direction: curvature vector, or corner bisector
+  std::vector<Keyed> by_curvature_;   ///< |κ|·size of usable curve samples
+  std::vector<Keyed> by_turn_;        ///< |turn| of corners
+  std::vector<Keyed> by_slope_;       ///< |dκ/ds|/κ², similarity invariant, for scaling
+  double kappa_ref_ = 1.0;
+
+  double keep_probability(std::size_t i) const {
+    return std::min(1.0, std::abs(s_.curvature_[i]) * size_ / kappa_ref_);
+  }
+
+  /// Usable sources: corners, and curve samples that are neither straight nor on a circular arc
+  /// spanning the whole neighbourhood (both leave the transform undetermined, §4.2).
+  void classify_samples() {
+    const std::size_t n = s_.size();
+    usable_.assign(n, 0);
+    corner_.assign(n, 0);
+    feature_.assign(n, Point(0, 0));
+    std::vector<double> kappas;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point normal = s_.normal(i);
+      if (o_.corners_ && (s_.flags_[i] & kCornerFlag)) {
+        corner_[i] = 1;
+        usable_[i] = 1;
+        feature_[i] = s_.turn_[i] > 0 ? normal : -normal;
+        continue;
+      }
+      if (s_.flags_[i] & (kLineFlag | kCornerFlag)) continue;
+      const double k = s_.curvature_[i];
+      bool arc = true;
+      for (int d = -half_; d <= half_ && arc; ++d) {
+        const long nb = s_.neighbour(i, d);
+        if (nb < 0) continue;
+        if ((s_.flags_[nb] & kCornerFlag) || std::abs(s_.curvature_[nb] - k) > 0.01 * std::abs(k))
+          arc = false;
+      }
+      if (arc) continue;
+      usable_[i] = 1;
+      feature_[i] = k > 0 ? normal : -normal;
+      kappas.push_back(std::abs(k) * size_);
+    }
+    if (!kappas.empty()) {
+      std::sort(kappas.begin(), kappas.end());
+      kappa_ref_ = std::max(1e-9, kappas[std::min(kappas.size() - 1, kappas.size() * 9 / 10)]);
+    }
+  }
+
+  void build_indices() {
+    for (std::size_t i = 0; i < s_.size(); ++i) {
+      if (!usable_[i]) continue;
+      const auto idx = static_cast<std::uint32_t>(i);
+      if (corner_[i]) {
+        by_turn_.push_back({std::abs(s_.turn_[i]), idx});
+      } else {
+        const double k = s_.curvature_[i];
+        by_curvature_.push_back({std::abs(k) * size_, idx});
+        by_slope_.push_back({std::abs(s_.curvature_slope_[i]) / (k * k), idx});
+      }
+    }
+    std::sort(by_curvature_.begin(), by_curvature_.end());
+    std::sort(by_turn_.begin(), by_turn_.end());
+    std::sort(by_slope_.begin(), by_slope_.end());
+  }
+
+  /// Indices in [lo, hi] of `index`, nearest `key` first, at most max_candidates_.
+  std::vector<std::uint32_t> candidates(const std::vector<Keyed>& index, double key, double lo,
+                                        double hi) const {
+    auto first = std::lower_bound(index.begin(), index.end(), Keyed{lo, 0});
+    auto last = std::upper_bound(index.begin(), index.end(), Keyed{hi, UINT32_MAX});
+    std::vector<Keyed> range(first, last);
+    const auto cap = static_cast<std::size_t>(std::max(1, o_.max_candidates_));
+    auto nearer = [key](const Keyed& a, const Keyed& b) {
+      const double da = std::abs(a.key_ - key), db = std::abs(b.key_ - key);
+      return da < db || (da == db && a.index_ < b.index_);
+    };
+    if (range.size() > cap) {
+      std::nth_element(range.begin(), range.begin() + static_cast<long>(cap), range.end(), nearer);
+      range.resize(cap);
+    }
+    std::sort(range.begin(), range.end(), nearer);
+    std::vector<std::uint32_t> out;
+    out.reserve(range.size());
+    for (const Keyed& k : range) out.push_back(k.index_);
+    return out;
+  }
+
+  void match_source(std::uint32_t i, std::vector<Match>& out) {
+    const double eps_s = o_.signature_tolerance_;
+    if (corner_[i]) {
+      const double t = std::abs(s_.turn_[i]);
+      const double tol = eps_s * t;
+      for (std::uint32_t j : candidates(by_turn_, t, t - tol, t + tol)) try_pair(i, j, 1.0, out);
+      return;
+    }
+    const double k = std::abs(s_.curvature_[i]) * size_;
+    // Dimensionless: relative to the curvature itself, plus a floor of ε_s/scene_size.
+    const double tol = eps_s * k + eps_s;
+    if (o_.reflection_ || o_.rotation_ || o_.translation_)
+      for (std::uint32_t j : candidates(by_curvature_, k, k - tol, k + tol)) try_pair(i, j, 1.0, out);
+    if (o_.scaling_) {
+      // q_j is the larger copy: |κ_j| = |κ_i| / s with s in (1 + tolerance, max_scale].
+      const double ki = std::abs(s_.curvature_[i]);
+      const double sigma = std::abs(s_.curvature_slope_[i]) / (ki * ki);
+      const double stol = 2 * eps_s * sigma + eps_s;
+      for (std::uint32_t j : candidates(by_slope_, sigma, sigma - stol, sigma + stol)) {
+        const double scale = ki / std::abs(s_.curvature_[j]);
+        if (scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_)
+          try_pair(i, j, scale, out);
+      }
+    }
+  }
+
+  /// Rigid (or similarity with `scale`) and mirrored hypotheses aligning the feature directions.
+  void try_pair(std::uint32_t i, std::uint32_t j, double scale, std::vector<Match>& out) {
+    const Point ui = feature_[i], uj = feature_[j];
+    const double bi = std::atan2(ui[Geom::Y], ui[Geom::X]);
+    const double bj = std::atan2(uj[Geom::Y], uj[Geom::X]);
+    const Point ti = -Geom::rot90(s_.normal(i)), tj = -Geom::rot90(s_.normal(j));
+    const bool rigid = scale == 1.0;
+    for (int mirrored = 0; mirrored < 2; ++mirrored) {
+      if (!mirrored && i == j) continue;  // identity
+      if (mirrored && (!rigid || !o_.reflection_)) continue;
+      if (!mirrored && rigid && !o_.rotation_ && !o_.translation_) continue;
+      Hypothesis h;
+      h.mirrored_ = mirrored;
+      h.scale_ = scale;
+      if (mirrored) {
+        const double two_alpha = bi + bj;
+        h.m_[0] = std::cos(two_alpha); h.m_[1] = std::sin(two_alpha);
+        h.m_[2] = std::sin(two_alpha); h.m_[3] = -std::cos(two_alpha);
+      } else {
+        const double phi = bj - bi;
+        h.m_[0] = scale * std::cos(phi); h.m_[1] = -scale * std::sin(phi);
+        h.m_[2] = scale * std::sin(phi); h.m_[3] = scale * std::cos(phi);
+      }
+      const Point mt(h.m_[0] * ti[Geom::X] + h.m_[1] * ti[Geom::Y],
+                     h.m_[2] * ti[Geom::X] + h.m_[3] * ti[Geom::Y]);
+      h.direction_ = Geom::dot(mt, tj) >= 0 ? 1 : -1;
+      if (!quick_test(i, j, h)) continue;
+      Match m;
+      if (refine(i, j, h, m)) out.push_back(m);
+    }
+  }
+
+  Point apply(const Hypothesis& h, std::size_t i, std::size_t j, Point x) const {
+    const Point d = x - s_.point(i);
+    return Point(h.m_[0] * d[Geom::X] + h.m_[1] * d[Geom::Y],
+                 h.m_[2] * d[Geom::X] + h.m_[3] * d[Geom::Y]) + s_.point(j);
+  }
+
+  /// Signed arc offsets from sample i to its neighbours i+k, k = −half..half (index k + half);
+  /// false when fewer than half_ neighbours exist on an open run.
+  bool offsets(std::size_t i, std::array<double, 64>& off, std::array<long, 64>& idx) const {
+    const SampleRun& run = s_.runs_[s_.run_[i]];
+    int present = 0;
+    for (int k = -half_; k <= half_; ++k) {
+      const long nb = s_.neighbour(i, k);
+      idx[std::size_t(k + half_)] = nb;
+      if (nb >= 0 && k != 0) ++present;
+    }
+    // Accumulate gaps outward from i so that wrapping on small closed runs stays monotonic.
+    off[std::size_t(half_)] = 0.0;
+    for (int dir = -1; dir <= 1; dir += 2) {
+      double acc = 0.0;
+      long prev = static_cast<long>(i);
+      for (int k = 1; k <= half_; ++k) {
+        const long nb = idx[std::size_t(half_ + dir * k)];
+        if (nb < 0) break;
+        double gap = std::abs(s_.arclen_[nb] - s_.arclen_[prev]);
+        if (run.closed_ && ((dir > 0 && nb == long(run.begin_)) || (dir < 0 && prev == long(run.begin_))))
+          gap = run.length_ - s_.arclen_[dir > 0 ? prev : nb];
+        acc += gap;
+        off[std::size_t(half_ + dir * k)] = dir * acc;
+        prev = nb;
+      }
+    }
+    return present >= half_;
+  }
+
+  /// Eq. 2 on the raw samples (rigid) or on q's curve resampled at d_s·s (scaling).
+  bool quick_test(std::size_t i, std::size_t j, const Hypothesis& h) const {
+    const double tol = eps_ * h.scale_;
+    int tested = 0;
+    if (h.scale_ == 1.0) {
+      for (int k = -half_; k <= half_; ++k) {
+        if (k == 0) continue;
+        const long a = s_.neighbour(i, k), b = s_.neighbour(j, h.direction_ * k);
+        if (a < 0 || b < 0) continue;
+        ++tested;
+        if (Geom::L2(apply(h, i, j, s_.point(a)) - s_.point(b)) >= tol) return false;
+      }
+      return tested >= half_;
+    }
+    std::array<double, 64> off{};
+    std::array<long, 64> idx{};
+    if (!offsets(i, off, idx)) return false;
+    for (int k = -half_; k <= half_; ++k) {
+      const long a = idx[std::size_t(k + half_)];
+      if (k == 0 || a < 0) continue;
+      Point q;
+      if (!s_.point_along(j, h.direction_ * h.scale_ * off[std::size_t(k + half_)], q)) continue;
+      ++tested;
+      if (Geom::L2(apply(h, i, j, s_.point(a)) - q) >= tol) return false;
+    }
+    return tested >= half_;
+  }
+
+  /// Least-squares transform of the neighbourhood with the best sub-sample phase on q's curve:
+  /// samples of congruent curves are offset by up to d_s/2, which would otherwise tilt T.
+  bool refine(std::uint32_t i, std::uint32_t j, const Hypothesis& h, Match& m) const {
+    std::array<double, 64> off{};
+    std::array<long, 64> idx{};
+    if (!offsets(i, off, idx)) return false;
+    std::vector<Point> from, to;
+    std::vector<double> along;
+    for (int k = -half_; k <= half_; ++k) {
+      const long a = idx[std::size_t(k + half_)];
+      if (a < 0) continue;
+      from.push_back(s_.point(a));
+      along.push_back(h.direction_ * h.scale_ * off[std::size_t(k + half_)]);
+    }
+    const bool with_scale = h.scale_ != 1.0;
+    const double step = s_.spacing_ * h.scale_;
+    auto evaluate = [&](double phase, TransformFit& fit) {
+      to.clear();
+      std::vector<Point> f;
+      for (std::size_t k = 0; k < along.size(); ++k) {
+        Point q;
+        if (!s_.point_along(j, along[k] + phase, q)) continue;
+        f.push_back(from[k]);
+        to.push_back(q);
+      }
+      if (int(f.size()) < half_ + 1) return false;
+      fit = fit_similarity(f, to, h.mirrored_, with_scale);
+      return fit.ok_;
+    };
+    constexpr std::array<double, 7> kPhases = {-0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75};
+    std::array<double, 7> rms{};
+    TransformFit best;
+    int best_k = -1;
+    for (std::size_t k = 0; k < kPhases.size(); ++k) {
+      TransformFit fit;
+      rms[k] = evaluate(kPhases[k] * step, fit) ? fit.rms_ : 1e300;
+      if (rms[k] < 1e300 && (best_k < 0 || rms[k] < best.rms_)) {
+        best = fit;
+        best_k = int(k);
+      }
+    }
+    if (best_k < 0) return false;
+    if (best_k > 0 && best_k + 1 < int(kPhases.size())) {  // parabolic refinement of the phase
+      const double r0 = rms[best_k - 1], r1 = rms[best_k], r2 = rms[best_k + 1];
+      const double denom = r0 - 2 * r1 + r2;
+      if (denom > 0) {
+        const double shift = 0.5 * (r0 - r2) / denom;
+        TransformFit fit;
+        if (evaluate((kPhases[best_k] + 0.25 * shift) * step, fit) && fit.rms_ < best.rms_) best = fit;
+      }
+    }
+    if (best.max_error_ >= eps_ * h.scale_) return false;
+    m.i_ = i;
+    m.j_ = j;
+    m.transform_ = best.transform_;
+    m.scale_ = with_scale ? best.scale_ : 1.0;
+    m.reversed_ = h.direction_ < 0;
+    m.corner_ = corner_[i] != 0;
+    if (with_scale) {
+      if (std::abs(m.scale_ - 1.0) <= o_.rigid_scale_tolerance_ || m.scale_ > o_.max_scale_ * 1.05)
+        return false;
+      m.type_ = SymmetryType::kScaling;
+      return true;
+    }
+    if (h.mirrored_) {
+      // Pure reflection only: the translation has no component along the axis (no glide).
+      const double two_alpha = rotation_angle(m.transform_);
+      const Point axis(std::cos(two_alpha / 2), std::sin(two_alpha / 2));
+      const Point t(m.transform_[4], m.transform_[5]);
+      if (std::abs(Geom::dot(t, axis)) > 2 * eps_) return false;
+      m.type_ = SymmetryType::kReflection;
+      return true;
+    }
+    const double phi = rotation_angle(m.transform_);
+    if (std::abs(phi) < o_.translation_angle_deg_ * kDegree) {
+      if (!o_.translation_) return false;
+      m.type_ = SymmetryType::kTranslation;
+    } else {
+      if (!o_.rotation_) return false;
+      m.type_ = SymmetryType::kRotation;
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+std::vector<Match> match(const Samples& samples, const MatchOptions& options) {
+  if (samples.size() == 0) return {};
+  return Matcher(samples, options).run();
+}
+
+}  // namespace vecsym

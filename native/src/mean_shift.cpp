@@ -1,0 +1,173 @@
+#include "mean_shift.h"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+
+namespace vecsym {
+namespace {
+
+constexpr std::size_t kMaxDim = 4;
+using Cell = std::array<std::int64_t, kMaxDim>;
+
+/// Points sorted by grid cell, for "all points within one bandwidth" queries.
+class Grid {
+ public:
+  Grid(const std::vector<double>& scaled, std::size_t dim) : scaled_(scaled), dim_(dim) {
+    const std::size_t n = scaled.size() / dim;
+    order_.resize(n);
+    std::iota(order_.begin(), order_.end(), std::size_t{0});
+    cells_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) cells_[i] = cell_of(&scaled[i * dim]);
+    std::stable_sort(order_.begin(), order_.end(),
+                     [&](std::size_t a, std::size_t b) { return cells_[a] < cells_[b]; });
+  }
+
+  Cell cell_of(const double* x) const {
+    Cell c{};
+    for (std::size_t d = 0; d < dim_; ++d) c[d] = static_cast<std::int64_t>(std::floor(x[d]));
+    return c;
+  }
+
+  /// Calls f(index) for every point within distance `radius` (≤ 1) of x, ascending cell order.
+  template <class F>
+  void for_each_near(const double* x, double radius, F&& f) const {
+    const Cell base = cell_of(x);
+    const std::size_t combos = static_cast<std::size_t>(std::pow(3, dim_));
+    for (std::size_t combo = 0; combo < combos; ++combo) {
+      Cell c = base;
+      std::size_t rest = combo;
+      for (std::size_t d = 0; d < dim_; ++d) {
+        c[d] += static_cast<std::int64_t>(rest % 3) - 1;
+        rest /= 3;
+      }
+      auto lo = std::lower_bound(order_.begin(), order_.end(), c,
+                                 [&](std::size_t i, const Cell& v) { return cells_[i] < v; });
+      for (auto it = lo; it != order_.end() && cells_[*it] == c; ++it) {
+        const double* p = &scaled_[*it * dim_];
+        double d2 = 0.0;
+        for (std::size_t d = 0; d < dim_; ++d) d2 += (p[d] - x[d]) * (p[d] - x[d]);
+        if (d2 <= radius * radius) f(*it, d2);
+      }
+    }
+  }
+
+  const std::vector<std::size_t>& order() const { return order_; }
+  const Cell& cell(std::size_t i) const { return cells_[i]; }
+
+ private:
+  const std::vector<double>& scaled_;
+  std::size_t dim_;
+  std::vector<std::size_t> order_;
+  std::vector<Cell> cells_;
+};
+
+}  // namespace
+
+std::vector<MeanShiftMode> mean_shift(const std::vector<double>& points, std::size_t dim,
+                                      const std::vector<double>& weights,
+                                      const MeanShiftOptions& options) {
+  assert(dim >= 1 && dim <= kMaxDim);
+  const std::size_t n = points.size() / dim;
+  std::vector<MeanShiftMode> modes;
+  if (n == 0) return modes;
+  std::vector<double> bw(dim, 1.0);
+  for (std::size_t d = 0; d < dim && d < options.bandwidth_.size(); ++d)
+    if (options.bandwidth_[d] > 0) bw[d] = options.bandwidth_[d];
+  std::vector<double> scaled(points.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t d = 0; d < dim; ++d) scaled[i * dim + d] = points[i * dim + d] / bw[d];
+  auto weight = [&](std::size_t i) { return weights.empty() ? 1.0 : weights[i]; };
+  const Grid grid(scaled, dim);
+
+  // Bin seeding: one seed per occupied cell, at the weighted mean of its points.
+  struct Seed {
+    std::array<double, kMaxDim> x{};
+    double w = 0.0;
+  };
+  std::vector<Seed> seeds;
+  const auto& order = grid.order();
+  for (std::size_t k = 0; k < order.size();) {
+    std::size_t e = k;
+    Seed s;
+    while (e < order.size() && grid.cell(order[e]) == grid.cell(order[k])) {
+      const std::size_t i = order[e];
+      for (std::size_t d = 0; d < dim; ++d) s.x[d] += weight(i) * scaled[i * dim + d];
+      s.w += weight(i);
+      ++e;
+    }
+    if (s.w > 0)
+      for (std::size_t d = 0; d < dim; ++d) s.x[d] /= s.w;
+    seeds.push_back(s);
+    k = e;
+  }
+
+  // Shift every seed to its mode (flat kernel of radius 1 in scaled units).
+  std::vector<Seed> found;
+  for (Seed s : seeds) {
+    double w = 0.0;
+    for (int it = 0; it < options.max_iterations_; ++it) {
+      std::array<double, kMaxDim> sum{};
+      w = 0.0;
+      grid.for_each_near(s.x.data(), 1.0, [&](std::size_t i, double) {
+        for (std::size_t d = 0; d < dim; ++d) sum[d] += weight(i) * scaled[i * dim + d];
+        w += weight(i);
+      });
+      if (w <= 0) break;
+      double step2 = 0.0;
+      for (std::size_t d = 0; d < dim; ++d) {
+        const double next = sum[d] / w;
+        step2 += (next - s.x[d]) * (next - s.x[d]);
+        s.x[d] = next;
+      }
+      if (step2 < options.tolerance_ * options.tolerance_) break;
+    }
+    s.w = w;
+    if (w > 0) found.push_back(s);
+  }
+
+  // Merge modes: heaviest first, drop any within merge_radius_ of a kept one.
+  std::stable_sort(found.begin(), found.end(), [](const Seed& a, const Seed& b) {
+    if (a.w != b.w) return a.w > b.w;
+    return a.x < b.x;
+  });
+  std::vector<Seed> kept;
+  for (const Seed& s : found) {
+    if (s.w < options.min_weight_) continue;
+    bool near = false;
+    for (const Seed& k : kept) {
+      double d2 = 0.0;
+      for (std::size_t d = 0; d < dim; ++d) d2 += (k.x[d] - s.x[d]) * (k.x[d] - s.x[d]);
+      if (d2 < options.merge_radius_ * options.merge_radius_) {
+        near = true;
+        break;
+      }
+    }
+    if (!near) kept.push_back(s);
+  }
+
+  // Assign each point to its nearest kept mode within one bandwidth.
+  std::vector<double> best(n, 2.0);
+  std::vector<long> owner(n, -1);
+  for (std::size_t m = 0; m < kept.size(); ++m)
+    grid.for_each_near(kept[m].x.data(), 1.0, [&](std::size_t i, double d2) {
+      if (d2 < best[i]) {
+        best[i] = d2;
+        owner[i] = static_cast<long>(m);
+      }
+    });
+  modes.resize(kept.size());
+  for (std::size_t m = 0; m < kept.size(); ++m) {
+    modes[m].center_.resize(dim);
+    for (std::size_t d = 0; d < dim; ++d) modes[m].center_[d] = kept[m].x[d] * bw[d];
+    modes[m].weight_ = kept[m].w;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (owner[i] >= 0) modes[static_cast<std::size_t>(owner[i])].members_.push_back(i);
+  return modes;
+}
+
+}  // namespace vecsym

@@ -1,0 +1,410 @@
+/// Scene ─► Samples (paper §4.1–4.2): equal arc-length samples with normals, the curvature
+/// signature of Eq. 1, arc-length weights and line/corner flags.
+#include "vecsym/sampling.h"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+
+#include <2geom/curve.h>
+
+namespace vecsym {
+namespace {
+
+/// 5-point Gauss–Legendre nodes and weights on [0, 1].
+constexpr std::array<double, 5> kGaussNodes = {0.04691007703066800, 0.23076534494715845, 0.5,
+                                               0.76923465505284155, 0.95308992296933200};
+constexpr std::array<double, 5> kGaussWeights = {0.11846344252809454, 0.23931433524968324,
+                                                 0.28444444444444444, 0.23931433524968324,
+                                                 0.11846344252809454};
+
+double speed(const Geom::Curve& curve, double t) {
+  return Geom::L2(curve.pointAndDerivatives(t, 1)[1]);
+}
+
+/// ∫_a^b |B'(t)| dt by Gauss–Legendre.
+double integrate_speed(const Geom::Curve& curve, double a, double b) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < kGaussNodes.size(); ++k)
+    sum += kGaussWeights[k] * speed(curve, a + (b - a) * kGaussNodes[k]);
+  return sum * (b - a);
+}
+
+/// Arc length ↔ time for one segment: cumulative length at `divisions` equal time steps.
+struct SegmentTable {
+  const Geom::Curve* curve_ = nullptr;
+  double start_ = 0.0;             ///< arc length of the path at the segment start
+  std::vector<double> cumulative_; ///< cumulative_[k] = length over t ∈ [0, k/m]
+  double length() const { return cumulative_.back(); }
+
+  /// Time t at arc length s ∈ [0, length()] from the segment start.
+  double time_at(double s) const {
+    const std::size_t m = cumulative_.size() - 1;
+    s = std::clamp(s, 0.0, length());
+    std::size_t k = std::upper_bound(cumulative_.begin(), cumulative_.end(), s) -
+                    cumulative_.begin();
+    k = std::clamp<std::size_t>(k, 1, m) - 1;
+    const double t0 = double(k) / double(m), t1 = double(k + 1) / double(m);
+    const double span = cumulative_[k + 1] - cumulative_[k];
+    double t = span > 0 ? t0 + (t1 - t0) * (s - cumulative_[k]) / span : t0;
+    for (int it = 0; it < 3; ++it) {  // Newton on ∫_{t0}^{t} |B'| = s − cumulative_[k]
+      const double v = speed(*curve_, t);
+      if (v <= 0) break;
+      const double f = integrate_speed(*curve_, t0, t) - (s - cumulative_[k]);
+      t = std::clamp(t - f / v, t0, t1);
+    }
+    return t;
+  }
+};
+
+SegmentTable make_table(const Geom::Curve& curve, double start, double spacing) {
+  SegmentTable table;
+  table.curve_ = &curve;
+  table.start_ = start;
+  const double rough = curve.length(spacing * 0.01);
+  const std::size_t m =
+      std::clamp<std::size_t>(std::size_t(std::ceil(4.0 * rough / spacing)), 8, 1u << 16);
+  table.cumulative_.assign(m + 1, 0.0);
+  for (std::size_t k = 0; k < m; ++k)
+    table.cumulative_[k + 1] =
+        table.cumulative_[k] + integrate_speed(curve, double(k) / m, double(k + 1) / m);
+  return table;
+}
+
+/// Position, unit tangent, curvature and dκ/ds of a curve at time t (Eq. 1 and its derivative).
+struct LocalFrame {
+  Point point_, tangent_;
+  double curvature_ = 0.0, slope_ = 0.0;
+};
+
+LocalFrame frame_at(const Geom::Curve& curve, double t) {
+  std::vector<Point> d = curve.pointAndDerivatives(t, 3);
+  double v = Geom::L2(d[1]);
+  if (v < 1e-12 * (1.0 + Geom::L2(d[2]))) {  // degenerate handle: look just inside the segment
+    const double tn = t < 0.5 ? std::min(t + 1e-4, 1.0) : std::max(t - 1e-4, 0.0);
+    std::vector<Point> dn = curve.pointAndDerivatives(tn, 3);
+    d[1] = dn[1];
+    d[2] = dn[2];
+    d[3] = dn[3];
+    v = Geom::L2(d[1]);
+  }
+  LocalFrame f;
+  f.point_ = d[0];
+  if (v <= 0) return f;
+  f.tangent_ = d[1] / v;
+  const double cross = d[1][Geom::X] * d[2][Geom::Y] - d[1][Geom::Y] * d[2][Geom::X];  // Eq. 1
+  f.curvature_ = cross / (v * v * v);
+  const double dcross = d[1][Geom::X] * d[3][Geom::Y] - d[1][Geom::Y] * d[3][Geom::X];
+  const double dv = Geom::dot(d[1], d[2]) / v;
+  f.slope_ = (dcross / (v * v * v) - 3.0 * cross * dv / (v * v * v * v)) / v;
+  return f;
+}
+
+double signed_angle(Point a, Point b) {
+  return std::atan2(a[Geom::X] * b[Geom::Y] - a[Geom::Y] * b[Geom::X], Geom::dot(a, b));
+}
+
+/// A breakpoint of the sampling: arc position, turn (0: not a corner), segment starting there.
+struct Break {
+  double s_ = 0.0;
+  double turn_ = 0.0;
+  long segment_ = -1;
+};
+
+/// A point along the path given by arc length: segment index and time.
+struct PathPosition {
+  std::size_t segment_ = 0;
+  double t_ = 0.0;
+};
+
+class PathSampler {
+ public:
+  PathSampler(const Geom::Path& path, bool closed, double spacing) : spacing_(spacing) {
+    closed_ = closed || path.closed();
+    const std::size_t count = closed_ ? path.size_closed() : path.size_open();
+    double start = 0.0;
+    for (std::size_t k = 0; k < count; ++k) {
+      const Geom::Curve& curve = path[k];
+      if (curve.isDegenerate()) continue;
+      SegmentTable table = make_table(curve, start, spacing);
+      if (table.length() <= 1e-12 * spacing) continue;
+      start += table.length();
+      tables_.push_back(std::move(table));
+    }
+    length_ = start;
+  }
+
+  double length() const { return length_; }
+  bool closed() const { return closed_; }
+  bool empty() const { return tables_.empty() || length_ <= 0; }
+
+  PathPosition position(double s) const {
+    if (closed_) {
+      s = std::fmod(s, length_);
+      if (s < 0) s += length_;
+    }
+    std::size_t k = std::upper_bound(tables_.begin(), tables_.end(), s,
+                                     [](double v, const SegmentTable& t) { return v < t.start_; }) -
+                    tables_.begin();
+    k = k == 0 ? 0 : k - 1;
+    return {k, tables_[k].time_at(s - tables_[k].start_)};
+  }
+
+  /// Segment joins whose tangent turns by more than `min_turn`: arc position, turn, index of the
+  /// segment that starts there.
+  std::vector<Break> corners(double min_turn) const {
+    std::vector<Break> out;
+    const std::size_t n = tables_.size();
+    const std::size_t joins = closed_ ? n : (n == 0 ? 0 : n - 1);
+    for (std::size_t k = 0; k < joins; ++k) {
+      const std::size_t next = (k + 1) % n;
+      const Point in = tables_[k].curve_->unitTangentAt(1.0);
+      const Point out_t = tables_[next].curve_->unitTangentAt(0.0);
+      const double turn = signed_angle(in, out_t);
+      if (std::abs(turn) > min_turn)
+        out.push_back({next == 0 ? 0.0 : tables_[next].start_, turn, long(next)});
+    }
+    std::sort(out.begin(), out.end(), [](const Break& a, const Break& b) { return a.s_ < b.s_; });
+    return out;
+  }
+
+  /// Arc position of the largest |curvature| (canonical start of a smooth closed subpath).
+  double max_curvature_position() const {
+    double best = -1.0, best_s = 0.0;
+    for (const SegmentTable& table : tables_) {
+      const std::size_t m = table.cumulative_.size() - 1;
+      for (std::size_t k = 0; k < m; ++k) {
+        const double t = double(k) / double(m);
+        const double kappa = std::abs(frame_at(*table.curve_, t).curvature_);
+        // Relative margin: near-ties resolve to the first occurrence, not to rounding noise.
+        if (kappa > best * (1.0 + 1e-9) + 1e-300) {
+          best = kappa;
+          best_s = table.start_ + table.cumulative_[k];
+        }
+      }
+    }
+    return best_s;
+  }
+
+  LocalFrame frame(const PathPosition& pos) const {
+    return frame_at(*tables_[pos.segment_].curve_, pos.t_);
+  }
+
+  /// One-sided frames at the corner where segment `segment` starts.
+  std::pair<LocalFrame, LocalFrame> corner_frames(std::size_t segment) const {
+    const std::size_t prev = segment == 0 ? tables_.size() - 1 : segment - 1;
+    LocalFrame in = frame_at(*tables_[prev].curve_, 1.0);
+    LocalFrame out = frame_at(*tables_[segment].curve_, 0.0);
+    in.tangent_ = tables_[prev].curve_->unitTangentAt(1.0);
+    out.tangent_ = tables_[segment].curve_->unitTangentAt(0.0);
+    out.point_ = tables_[segment].curve_->initialPoint();
+    return {in, out};
+  }
+
+ private:
+  double spacing_;
+  bool closed_ = false;
+  double length_ = 0.0;
+  std::vector<SegmentTable> tables_;
+};
+
+void push_sample(Samples& out, const LocalFrame& f, Point normal, double arclen, double weight,
+                 double turn, std::uint8_t flags, std::uint32_t run) {
+  out.x_.push_back(f.point_[Geom::X]);
+  out.y_.push_back(f.point_[Geom::Y]);
+  out.nx_.push_back(normal[Geom::X]);
+  out.ny_.push_back(normal[Geom::Y]);
+  out.curvature_.push_back(f.curvature_);
+  out.curvature_slope_.push_back(f.slope_);
+  out.weight_.push_back(weight);
+  out.arclen_.push_back(arclen);
+  out.turn_.push_back(turn);
+  out.flags_.push_back(flags);
+  out.run_.push_back(run);
+}
+
+/// Sample one subpath as one run (see sample()).
+void sample_path(const Geom::Path& path, bool closed_flag, std::size_t curve_index, double spacing,
+                 const SampleOptions& options, double scene_size, Samples& out) {
+  if (!(spacing > 0) || !std::isfinite(spacing)) return;
+  PathSampler sampler(path, closed_flag, spacing);
+  if (sampler.empty()) return;
+  const double length = sampler.length();
+  const bool closed = sampler.closed();
+  const double line_kappa = options.line_curvature_ / (scene_size > 0 ? scene_size : 1.0);
+  const auto corners = sampler.corners(options.corner_angle_ * kDegree);
+
+  // Breakpoints (arc positions): corners, plus the ends of an open subpath or the canonical
+  // start of a smooth closed one. Pieces between breakpoints are sampled evenly.
+  std::vector<Break> breaks;
+  if (!closed) breaks.push_back({0.0, 0.0, -1});
+  for (const Break& c : corners)
+    if (closed || (c.s_ > 0 && c.s_ < length)) breaks.push_back(c);
+  if (closed && breaks.empty()) breaks.push_back({sampler.max_curvature_position(), 0.0, -1});
+  if (!closed) breaks.push_back({length, 0.0, -1});
+
+  SampleRun run;
+  run.begin_ = out.size();
+  run.curve_ = curve_index;
+  run.closed_ = closed;
+  run.length_ = length;
+  const auto run_index = static_cast<std::uint32_t>(out.runs_.size());
+
+  // Arc positions of all samples (relative to the first breakpoint) and which are corners.
+  struct Planned {
+    double s_;       // arc position on the path
+    double along_;   // arc length from the run's first sample
+    int corner_;     // index into breaks, or -1
+  };
+  std::vector<Planned> planned;
+  const std::size_t pieces = closed ? breaks.size() : breaks.size() - 1;
+  double along = 0.0;
+  for (std::size_t p = 0; p < pieces; ++p) {
+    const double a = breaks[p].s_;
+    double b = closed ? breaks[(p + 1) % breaks.size()].s_ : breaks[p + 1].s_;
+    if (closed && b <= a) b += length;
+    const double piece = b - a;
+    if (piece <= 0) continue;
+    const auto n = std::max<long>(1, std::lround(piece / spacing));
+    for (long k = 0; k < n; ++k)
+      planned.push_back({a + piece * double(k) / double(n), along + piece * double(k) / double(n),
+                         k == 0 ? int(p) : -1});
+    along += piece;
+  }
+  if (!closed) planned.push_back({length, length, int(breaks.size()) - 1});
+
+  for (std::size_t k = 0; k < planned.size(); ++k) {
+    const Planned& pl = planned[k];
+    double prev_gap = k > 0 ? pl.along_ - planned[k - 1].along_ : (closed ? length - planned.back().along_ : 0.0);
+    double next_gap = k + 1 < planned.size() ? planned[k + 1].along_ - pl.along_
+                                             : (closed ? length - pl.along_ : 0.0);
+    const double weight = 0.5 * (prev_gap + next_gap);
+    const bool is_corner = pl.corner_ >= 0 && breaks[pl.corner_].segment_ >= 0;
+    std::uint8_t flags = 0;
+    LocalFrame f;
+    Point normal;
+    double turn = 0.0;
+    if (is_corner) {
+      auto [in, outf] = sampler.corner_frames(std::size_t(breaks[pl.corner_].segment_));
+      turn = breaks[pl.corner_].turn_;
+      Point mean_tangent = in.tangent_ + outf.tangent_;
+      if (Geom::L2(mean_tangent) < 1e-9) mean_tangent = outf.tangent_;  // cusp: turns back
+      mean_tangent = mean_tangent / Geom::L2(mean_tangent);
+      f = outf;
+      f.curvature_ = 0.5 * (in.curvature_ + outf.curvature_);
+      f.slope_ = 0.0;
+      normal = Geom::rot90(mean_tangent);
+      flags |= kCornerFlag;
+    } else {
+      f = sampler.frame(sampler.position(pl.s_));
+      normal = Geom::rot90(f.tangent_);
+    }
+    if (std::abs(f.curvature_) < line_kappa) flags |= kLineFlag;
+    if (!std::isfinite(f.point_[Geom::X]) || !std::isfinite(f.point_[Geom::Y]) ||
+        !std::isfinite(f.curvature_))
+      continue;
+    if (!std::isfinite(f.slope_)) f.slope_ = 0.0;
+    push_sample(out, f, normal, pl.along_, weight, turn, flags, run_index);
+  }
+  run.end_ = out.size();
+  if (run.end_ > run.begin_) out.runs_.push_back(run);
+}
+
+}  // namespace
+
+long Samples::neighbour(std::size_t i, long k) const {
+  const SampleRun& run = runs_[run_[i]];
+  const long n = static_cast<long>(run.size());
+  long pos = static_cast<long>(i - run.begin_) + k;
+  if (run.closed_) {
+    pos %= n;
+    if (pos < 0) pos += n;
+  } else if (pos < 0 || pos >= n) {
+    return -1;
+  }
+  return static_cast<long>(run.begin_) + pos;
+}
+
+bool Samples::point_along(std::size_t i, double offset, Point& out) const {
+  const SampleRun& run = runs_[run_[i]];
+  const double length = run.length_;
+  double target = arclen_[i] + offset;
+  if (run.closed_) {
+    target = std::fmod(target, length);
+    if (target < 0) target += length;
+  } else if (target < -1e-9 * length || target > arclen_[run.end_ - 1] + 1e-9 * length) {
+    return false;
+  }
+  // Samples a, b around the target (b wraps to the run start on closed runs).
+  auto first = arclen_.begin() + static_cast<long>(run.begin_);
+  auto last = arclen_.begin() + static_cast<long>(run.end_);
+  std::size_t b = static_cast<std::size_t>(std::upper_bound(first, last, target) - arclen_.begin());
+  std::size_t a;
+  double s0, s1;
+  if (b == run.begin_) {
+    out = point(run.begin_);
+    return true;
+  }
+  a = b - 1;
+  s0 = arclen_[a];
+  if (b == run.end_) {
+    if (!run.closed_) {
+      out = point(a);
+      return true;
+    }
+    b = run.begin_;
+    s1 = length;
+  } else {
+    s1 = arclen_[b];
+  }
+  const double h = s1 - s0;
+  if (h <= 0) {
+    out = point(a);
+    return true;
+  }
+  const double u = (target - s0) / h;
+  // Tangent = −rot90(normal) (normal is left of the tangent).
+  const Point t0 = -Geom::rot90(normal(a)) * h, t1 = -Geom::rot90(normal(b)) * h;
+  const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u;
+  const double h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
+  // Corner samples carry a bisector normal, not a one-sided tangent: interpolate linearly there.
+  if ((flags_[a] | flags_[b]) & kCornerFlag)
+    out = point(a) * (1 - u) + point(b) * u;
+  else
+    out = point(a) * h00 + t0 * h10 + point(b) * h01 + t1 * h11;
+  return true;
+}
+
+double curvature_at(const Geom::Curve& curve, double t) { return frame_at(curve, t).curvature_; }
+
+void sample_curve(const Geom::Path& path, std::size_t curve_index, double spacing,
+                  const SampleOptions& options, Samples& out) {
+  double size = out.scale_.scene_size_;
+  if (!(size > 0)) {
+    Geom::OptRect box = path.boundsFast();
+    size = box ? Geom::L2(box->dimensions()) : 1.0;
+  }
+  sample_path(path, path.closed(), curve_index, spacing, options, size, out);
+}
+
+Samples sample(const Scene& scene, const SampleOptions& options) {
+  Samples out;
+  out.scale_.scene_size_ = scene.size_;
+  if (!(scene.size_ > 0) || !std::isfinite(scene.size_)) return out;
+  double spacing = options.spacing_ * scene.size_;
+  // Respect max_samples_: estimate total length and widen the spacing if needed.
+  double total = 0.0;
+  for (const SceneCurve& curve : scene.curves_)
+    for (std::size_t k = 0; k < curve.path_.size_closed(); ++k)
+      total += curve.path_[k].length(spacing);
+  if (options.max_samples_ > 0 && total / spacing > double(options.max_samples_))
+    spacing = total / double(options.max_samples_);
+  out.spacing_ = spacing;
+  for (std::size_t c = 0; c < scene.curves_.size(); ++c)
+    sample_path(scene.curves_[c].path_, scene.curves_[c].closed_, c, spacing, options, scene.size_,
+                out);
+  return out;
+}
+
+}  // namespace vecsym

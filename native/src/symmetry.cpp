@@ -1,0 +1,555 @@
+/// Matches ─► transformation spaces ─► mean-shift ─► verified symmetries (paper §3, §4.3;
+/// clustering and patch growing after Mitra et al. 2006).
+#include "vecsym/symmetry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "mean_shift.h"
+#include "sample_index.h"
+#include "transform_fit.h"
+
+namespace vecsym {
+namespace {
+
+constexpr double kDeg = 180.0 / kPi;
+
+/// Canonical parameters of a symmetry (one parametrisation per transformation space, §3).
+struct Params {
+  SymmetryType type_ = SymmetryType::kReflection;
+  double angle_ = 0.0;   ///< degrees: reflection axis [0,180); rotation (0,180]; scaling (−180,180]
+  double offset_ = 0.0;  ///< reflection: signed distance of the axis from the reference point
+  Point center_;         ///< rotation / scaling centre
+  Point vector_;         ///< translation
+  double log_scale_ = 0.0;
+};
+
+/// Fixed point of x ↦ L·x + t (L − I invertible).
+Point fixed_point(const Affine& t) {
+  const double a = 1 - t[0], b = -t[2], c = -t[1], d = 1 - t[3];
+  const double det = a * d - b * c;
+  if (std::abs(det) < 1e-15) return Point(0, 0);
+  return Point((d * t[4] - b * t[5]) / det, (-c * t[4] + a * t[5]) / det);
+}
+
+Affine rotation_about(Point c, double angle_rad, double scale = 1.0) {
+  const double co = scale * std::cos(angle_rad), si = scale * std::sin(angle_rad);
+  const Point t = c - Point(co * c[Geom::X] - si * c[Geom::Y], si * c[Geom::X] + co * c[Geom::Y]);
+  return Affine(co, si, -si, co, t[Geom::X], t[Geom::Y]);
+}
+
+Affine reflection_across(double angle_deg, double offset, Point ref) {
+  const double a = angle_deg / kDeg;
+  const Point nu(-std::sin(a), std::cos(a));
+  const double c2 = std::cos(2 * a), s2 = std::sin(2 * a);
+  // Axis {x : (x − ref)·ν = offset}; reflection x ↦ A x + 2ρν with ρ = offset + ref·ν.
+  const double rho = offset + Geom::dot(ref, nu);
+  return Affine(c2, s2, s2, -c2, 2 * rho * nu[Geom::X], 2 * rho * nu[Geom::Y]);
+}
+
+/// Parameters of a transform of the given type. `ref`: reference point (scene centre).
+Params params_of(SymmetryType type, const Affine& t, Point ref) {
+  Params p;
+  p.type_ = type;
+  switch (type) {
+    case SymmetryType::kReflection: {
+      double a = 0.5 * rotation_angle(t);
+      a = std::fmod(a, kPi);
+      if (a < 0) a += kPi;
+      const Point nu(-std::sin(a), std::cos(a));
+      const double rho = 0.5 * (t[4] * nu[Geom::X] + t[5] * nu[Geom::Y]);
+      p.angle_ = a * kDeg;
+      if (p.angle_ >= 180.0) p.angle_ -= 180.0;
+      p.offset_ = rho - Geom::dot(ref, nu);
+      break;
+    }
+    case SymmetryType::kRotation: {
+      double a = rotation_angle(t) * kDeg;
+      p.center_ = fixed_point(t);
+      p.angle_ = std::abs(a);  // θ and −θ about one centre are the same symmetry
+      break;
+    }
+    case SymmetryType::kTranslation: {
+      Point v(t[4], t[5]);
+      if (v[Geom::X] < 0 || (v[Geom::X] == 0 && v[Geom::Y] < 0)) v = -v;
+      p.vector_ = v;
+      break;
+    }
+    case SymmetryType::kScaling: {
+      p.center_ = fixed_point(t);
+      p.angle_ = rotation_angle(t) * kDeg;
+      p.log_scale_ = std::log(similarity_scale(t));
+      if (p.log_scale_ < 0) {  // canonical: enlarging
+        p.log_scale_ = -p.log_scale_;
+        p.angle_ = -p.angle_;
+      }
+      break;
+    }
+  }
+  return p;
+}
+
+Affine transform_of(const Params& p, Point ref) {
+  switch (p.type_) {
+    case SymmetryType::kReflection: return reflection_across(p.angle_, p.offset_, ref);
+    case SymmetryType::kRotation: return rotation_about(p.center_, p.angle_ / kDeg);
+    case SymmetryType::kTranslation: return Geom::Translate(p.vector_);
+    case SymmetryType::kScaling:
+      return rotation_about(p.center_, p.angle_ / kDeg, std::exp(p.log_scale_));
+  }
+  return Affine::identity();
+}
+
+/// A verified candidate.
+struct Candidate {
+  Params params_;
+  Affine transform_;
+  std::vector<std::uint32_t> a_, b_;  ///< corresponding samples
+  double length_ = 0.0;               ///< arc length of patch a
+  double score_ = 0.0;
+  std::vector<std::uint32_t> seeds_;
+  int order_ = 0;
+};
+
+class Detector {
+ public:
+  Detector(const Scene& scene, const Samples& samples, const std::vector<Match>& matches,
+           const SymmetryOptions& options)
+      : scene_(scene), s_(samples), matches_(matches), o_(options), index_(samples) {
+    size_ = samples.scale_.scene_size_ > 0 ? samples.scale_.scene_size_ : 1.0;
+    eps_ = o_.distance_tolerance_ * size_;
+    ref_ = scene.bbox_ ? scene.bbox_->midpoint() : Point(0, 0);
+    mark_.assign(samples.size(), 0);
+  }
+
+  std::vector<Symmetry> run() {
+    std::vector<Candidate> verified;
+    for (SymmetryType type : {SymmetryType::kReflection, SymmetryType::kRotation,
+                              SymmetryType::kTranslation, SymmetryType::kScaling}) {
+      std::vector<Candidate> found = cluster(type);
+      found = deduplicate(std::move(found));
+      if (type == SymmetryType::kRotation) found = merge_rotations(std::move(found));
+      if (type == SymmetryType::kTranslation) found = merge_translations(std::move(found));
+      for (Candidate& c : found) verified.push_back(std::move(c));
+    }
+    std::vector<Symmetry> out;
+    for (const Candidate& c : verified) out.push_back(to_symmetry(c));
+    return out;
+  }
+
+ private:
+  const Scene& scene_;
+  const Samples& s_;
+  const std::vector<Match>& matches_;
+  const SymmetryOptions& o_;
+  SampleIndex index_;
+  double size_ = 1.0, eps_ = 0.01;
+  Point ref_;
+  std::vector<std::uint32_t> mark_;  ///< generation marks for "visited"
+  std::uint32_t generation_ = 0;
+
+  /// Points of one transformation space (in bandwidth units) with seam twins; mean-shift; verify.
+  std::vector<Candidate> cluster(SymmetryType type) {
+    const double bp = o_.bandwidth_position_ * size_, ba = o_.bandwidth_angle_,
+                 bl = o_.bandwidth_log_scale_;
+    std::vector<double> pts;
+    std::vector<std::size_t> owner;  // match index per point
+    std::size_t dim = 0;
+    auto add = [&](std::initializer_list<double> v, std::size_t m) {
+      pts.insert(pts.end(), v.begin(), v.end());
+      owner.push_back(m);
+    };
+    for (std::size_t m = 0; m < matches_.size(); ++m) {
+      const Match& match = matches_[m];
+      if (match.type_ != type) continue;
+      const Params p = params_of(type, match.transform_, ref_);
+      switch (type) {
+        case SymmetryType::kReflection:
+          dim = 2;
+          add({p.angle_ / ba, p.offset_ / bp}, m);
+          if (p.angle_ > 180 - 3 * ba) add({(p.angle_ - 180) / ba, -p.offset_ / bp}, m);
+          if (p.angle_ < 3 * ba) add({(p.angle_ + 180) / ba, -p.offset_ / bp}, m);
+          break;
+        case SymmetryType::kRotation:
+          dim = 3;
+          add({p.center_[Geom::X] / bp, p.center_[Geom::Y] / bp, p.angle_ / ba}, m);
+          break;
+        case SymmetryType::kTranslation:
+          dim = 2;
+          add({p.vector_[Geom::X] / bp, p.vector_[Geom::Y] / bp}, m);
+          if (p.vector_[Geom::X] < 3 * bp) add({-p.vector_[Geom::X] / bp, -p.vector_[Geom::Y] / bp}, m);
+          break;
+        case SymmetryType::kScaling:
+          dim = 4;
+          add({p.center_[Geom::X] / bp, p.center_[Geom::Y] / bp, p.log_scale_ / bl, p.angle_ / ba}, m);
+          if (p.angle_ > 180 - 3 * ba)
+            add({p.center_[Geom::X] / bp, p.center_[Geom::Y] / bp, p.log_scale_ / bl, (p.angle_ - 360) / ba}, m);
+          if (p.angle_ < -180 + 3 * ba)
+            add({p.center_[Geom::X] / bp, p.center_[Geom::Y] / bp, p.log_scale_ / bl, (p.angle_ + 360) / ba}, m);
+          break;
+      }
+    }
+    std::vector<Candidate> out;
+    if (owner.empty()) return out;
+    MeanShiftOptions ms;
+    ms.min_weight_ = o_.min_cluster_size_;
+    const auto modes = mean_shift(pts, dim, {}, ms);
+    for (const MeanShiftMode& mode : modes) {
+      Params p;
+      p.type_ = type;
+      const auto& c = mode.center_;
+      switch (type) {
+        case SymmetryType::kReflection:
+          p.angle_ = c[0] * ba;
+          p.offset_ = c[1] * bp;
+          if (p.angle_ < 0 || p.angle_ >= 180) continue;  // its twin inside [0,180) stands for it
+          break;
+        case SymmetryType::kRotation:
+          p.center_ = Point(c[0] * bp, c[1] * bp);
+          p.angle_ = c[2] * ba;
+          break;
+        case SymmetryType::kTranslation:
+          p.vector_ = Point(c[0] * bp, c[1] * bp);
+          if (p.vector_[Geom::X] < -1e-12) continue;
+          break;
+        case SymmetryType::kScaling:
+          p.center_ = Point(c[0] * bp, c[1] * bp);
+          p.log_scale_ = c[2] * bl;
+          p.angle_ = c[3] * ba;
+          if (p.angle_ <= -180 || p.angle_ > 180) continue;
+          break;
+      }
+      if (trivial(p)) continue;
+      std::vector<std::uint32_t> seeds;
+      for (std::size_t k : mode.members_) seeds.push_back(matches_[owner[k]].i_);
+      std::sort(seeds.begin(), seeds.end());
+      seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+      if (int(seeds.size()) < o_.min_cluster_size_) continue;
+      Candidate cand;
+      cand.params_ = p;
+      cand.seeds_ = std::move(seeds);
+      if (verify(cand)) out.push_back(std::move(cand));
+    }
+    return out;
+  }
+
+  bool trivial(const Params& p) const {
+    switch (p.type_) {
+      case SymmetryType::kReflection: return false;
+      case SymmetryType::kRotation: return p.angle_ < 1.0;
+      case SymmetryType::kTranslation: return Geom::L2(p.vector_) < 2 * eps_;
+      case SymmetryType::kScaling: return p.log_scale_ < 0.01;
+    }
+    return false;
+  }
+
+  /// Grow patches from the seeds under T (Mitra et al. 2006): walk along each seed's run in both
+  /// directions while samples map onto samples; stop after two misses in a row.
+  void grow(const Affine& t, const std::vector<std::uint32_t>& seeds, std::vector<std::uint32_t>& a,
+            std::vector<std::uint32_t>& b, std::vector<Point>& foot) {
+    a.clear();
+    b.clear();
+    foot.clear();
+    ++generation_;
+    const double tol = eps_ * std::max(1.0, similarity_scale(t));
+    auto visit = [&](std::size_t i) -> bool {
+      std::uint32_t hit;
+      Point f;
+      if (!index_.maps_onto(i, t, tol, hit, f)) return false;
+      a.push_back(static_cast<std::uint32_t>(i));
+      b.push_back(hit);
+      foot.push_back(f);
+      return true;
+    };
+    for (std::uint32_t seed : seeds) {
+      if (mark_[seed] == generation_) continue;
+      mark_[seed] = generation_;
+      if (!visit(seed)) continue;
+      const SampleRun& run = s_.runs_[s_.run_[seed]];
+      for (int dir = -1; dir <= 1; dir += 2) {
+        int misses = 0;
+        for (long k = 1; k < long(run.size()); ++k) {
+          const long nb = s_.neighbour(seed, dir * k);
+          if (nb < 0 || mark_[nb] == generation_) break;
+          mark_[nb] = generation_;
+          if (visit(std::size_t(nb))) {
+            misses = 0;
+          } else if (++misses >= 2) {
+            break;
+          }
+        }
+      }
+    }
+  }
+
+  /// Refit T of the candidate's type to the patch correspondences (sample ↦ foot point).
+  Affine refit(SymmetryType type, const std::vector<std::uint32_t>& a, const std::vector<Point>& foot,
+               const Affine& current) const {
+    std::vector<Point> from;
+    std::vector<double> w;
+    for (std::uint32_t i : a) {
+      from.push_back(s_.point(i));
+      w.push_back(s_.weight_[i]);
+    }
+    if (from.size() < 3) return current;
+    switch (type) {
+      case SymmetryType::kTranslation: {
+        Point sum(0, 0);
+        double ws = 0;
+        for (std::size_t k = 0; k < from.size(); ++k) {
+          sum += (foot[k] - from[k]) * w[k];
+          ws += w[k];
+        }
+        return ws > 0 ? Affine(Geom::Translate(sum / ws)) : current;
+      }
+      case SymmetryType::kReflection: {
+        TransformFit fit = fit_similarity(from, foot, true, false, w);
+        if (!fit.ok_) return current;
+        Params p = params_of(type, fit.transform_, ref_);  // drops any glide component
+        return transform_of(p, ref_);
+      }
+      case SymmetryType::kRotation: {
+        TransformFit fit = fit_similarity(from, foot, false, false, w);
+        return fit.ok_ ? fit.transform_ : current;
+      }
+      case SymmetryType::kScaling: {
+        TransformFit fit = fit_similarity(from, foot, false, true, w);
+        return fit.ok_ ? fit.transform_ : current;
+      }
+    }
+    return current;
+  }
+
+  /// Verify a mode: grow, refit, regrow; fill patches, score and final parameters.
+  bool verify(Candidate& c) {
+    const SymmetryType type = c.params_.type_;
+    Affine t = transform_of(c.params_, ref_);
+    std::vector<std::uint32_t> a, b;
+    std::vector<Point> foot;
+    for (int round = 0; round < 3; ++round) {
+      grow(t, c.seeds_, a, b, foot);
+      if (a.size() < 3) return false;
+      t = refit(type, a, foot, t);
+    }
+    grow(t, c.seeds_, a, b, foot);
+    c.transform_ = t;
+    c.params_ = params_of(type, t, ref_);
+    if (trivial(c.params_)) return false;
+    c.a_ = a;
+    c.b_ = b;
+    return score(c);
+  }
+
+  /// Score: fraction of the arc length of the touched runs that the patches cover (both sides).
+  bool score(Candidate& c) {
+    ++generation_;
+    double covered = 0.0, length_a = 0.0;
+    std::vector<std::uint32_t> runs;
+    for (std::size_t k = 0; k < c.a_.size(); ++k) {
+      length_a += s_.weight_[c.a_[k]];
+      for (std::uint32_t i : {c.a_[k], c.b_[k]}) {
+        if (mark_[i] == generation_) continue;
+        mark_[i] = generation_;
+        covered += s_.weight_[i];
+        runs.push_back(s_.run_[i]);
+      }
+    }
+    std::sort(runs.begin(), runs.end());
+    runs.erase(std::unique(runs.begin(), runs.end()), runs.end());
+    double total = 0.0;
+    for (std::uint32_t r : runs) total += s_.runs_[r].length_;
+    c.length_ = length_a;
+    c.score_ = total > 0 ? std::min(1.0, covered / total) : 0.0;
+    return c.length_ >= o_.min_support_length_ * size_ && c.score_ >= o_.min_score_;
+  }
+
+  double strength(const Candidate& c) const { return c.length_ * c.score_; }
+
+  /// Distance between two parameter sets of one type, in "tolerances" (≤ 1: same symmetry).
+  double difference(const Params& p, const Params& q) const {
+    const double pos = 2 * eps_;
+    switch (p.type_) {
+      case SymmetryType::kReflection: {
+        double da = p.angle_ - q.angle_, off = q.offset_;
+        if (da > 90) { da -= 180; off = -off; }
+        if (da < -90) { da += 180; off = -off; }
+        return std::max(std::abs(da) / 1.5, std::abs(p.offset_ - off) / pos);
+      }
+      case SymmetryType::kRotation:
+        return std::max(Geom::L2(p.center_ - q.center_) / pos, std::abs(p.angle_ - q.angle_) / 1.5);
+      case SymmetryType::kTranslation:
+        return std::min(Geom::L2(p.vector_ - q.vector_), Geom::L2(p.vector_ + q.vector_)) / pos;
+      case SymmetryType::kScaling: {
+        double da = std::fmod(std::abs(p.angle_ - q.angle_), 360.0);
+        da = std::min(da, 360 - da);
+        return std::max({Geom::L2(p.center_ - q.center_) / pos, da / 1.5,
+                         std::abs(p.log_scale_ - q.log_scale_) / 0.02});
+      }
+    }
+    return 1e9;
+  }
+
+  /// Keep the strongest of candidates that describe the same symmetry; merge their patches.
+  std::vector<Candidate> deduplicate(std::vector<Candidate> in) const {
+    std::stable_sort(in.begin(), in.end(),
+                     [&](const Candidate& x, const Candidate& y) { return strength(x) > strength(y); });
+    std::vector<Candidate> out;
+    for (Candidate& c : in) {
+      bool same = false;
+      for (const Candidate& k : out)
+        if (difference(k.params_, c.params_) <= 1.0) { same = true; break; }
+      if (!same) out.push_back(std::move(c));
+    }
+    return out;
+  }
+
+  /// Fraction of the patch samples (weighted) that rotation `t` maps onto samples.
+  double coverage(const Affine& t, const std::vector<std::uint32_t>& patch) const {
+    double hit = 0.0, total = 0.0;
+    for (std::uint32_t i : patch) {
+      std::uint32_t j;
+      Point f;
+      total += s_.weight_[i];
+      if (index_.maps_onto(i, t, eps_, j, f)) hit += s_.weight_[i];
+    }
+    return total > 0 ? hit / total : 0.0;
+  }
+
+  /// Rotations about one centre: the smallest angle generates the others; when some power of it
+  /// closes the circle (m·360/n) and every power maps the patches onto the art, report order n.
+  std::vector<Candidate> merge_rotations(std::vector<Candidate> in) const {
+    std::stable_sort(in.begin(), in.end(), [](const Candidate& x, const Candidate& y) {
+      return x.params_.angle_ < y.params_.angle_;
+    });
+    std::vector<char> used(in.size(), 0);
+    std::vector<Candidate> out;
+    for (std::size_t g = 0; g < in.size(); ++g) {
+      if (used[g]) continue;
+      used[g] = 1;
+      Candidate base = in[g];
+      std::vector<std::size_t> group{g};
+      for (std::size_t h = g + 1; h < in.size(); ++h)
+        if (!used[h] && Geom::L2(in[h].params_.center_ - base.params_.center_) < 2 * eps_) {
+          group.push_back(h);
+        }
+      std::vector<std::uint32_t> patch;
+      for (std::size_t h : group) patch.insert(patch.end(), in[h].a_.begin(), in[h].a_.end());
+      std::sort(patch.begin(), patch.end());
+      patch.erase(std::unique(patch.begin(), patch.end()), patch.end());
+      // Order: the smallest n with base angle ≈ m·360/n, gcd(m, n) = 1, whose powers all verify.
+      const double angle = base.params_.angle_;
+      int order = 0;
+      for (int n = 2; n <= o_.max_order_ && !order; ++n) {
+        const int m = int(std::lround(angle * n / 360.0));
+        if (m < 1 || std::gcd(m, n) != 1 || std::abs(angle - 360.0 * m / n) > o_.order_tolerance_deg_)
+          continue;
+        bool all = true;
+        for (int k = 1; k < n && all; ++k)
+          all = coverage(rotation_about(base.params_.center_, 2 * kPi * k / n), patch) >= 0.5;
+        if (all) order = n;
+      }
+      // Members that are multiples of the generator are the same symmetry group: merge them.
+      const double unit = order ? 360.0 / order : angle;
+      for (std::size_t h : group) {
+        if (h == g) continue;
+        const double r = in[h].params_.angle_ / unit;
+        bool multiple = std::abs(r - std::round(r)) * unit < o_.order_tolerance_deg_;
+        if (!multiple && order) {
+          const double back = (360.0 - in[h].params_.angle_) / unit;
+          multiple = std::abs(back - std::round(back)) * unit < o_.order_tolerance_deg_;
+        }
+        if (!multiple) continue;
+        used[h] = 1;
+        base.a_.insert(base.a_.end(), in[h].a_.begin(), in[h].a_.end());
+        base.b_.insert(base.b_.end(), in[h].b_.begin(), in[h].b_.end());
+        base.score_ = std::max(base.score_, in[h].score_);
+      }
+      if (order) {
+        base.order_ = order;
+        base.params_.angle_ = 360.0 / order;
+        base.transform_ = rotation_about(base.params_.center_, 2 * kPi / order);
+      }
+      out.push_back(std::move(base));
+    }
+    return out;
+  }
+
+  /// Translations that are multiples k·v of a shorter verified one are its powers: keep v.
+  std::vector<Candidate> merge_translations(std::vector<Candidate> in) const {
+    std::stable_sort(in.begin(), in.end(), [](const Candidate& x, const Candidate& y) {
+      return Geom::L2(x.params_.vector_) < Geom::L2(y.params_.vector_);
+    });
+    std::vector<Candidate> out;
+    for (Candidate& c : in) {
+      bool merged = false;
+      for (Candidate& k : out) {
+        const Point u = k.params_.vector_;
+        const double r = Geom::dot(c.params_.vector_, u) / Geom::dot(u, u);
+        const double n = std::round(r);
+        if (std::abs(n) >= 2 && Geom::L2(c.params_.vector_ - u * n) < 2 * eps_) {
+          k.a_.insert(k.a_.end(), c.a_.begin(), c.a_.end());
+          k.b_.insert(k.b_.end(), c.b_.begin(), c.b_.end());
+          merged = true;
+          break;
+        }
+      }
+      if (!merged) out.push_back(std::move(c));
+    }
+    return out;
+  }
+
+  Symmetry to_symmetry(const Candidate& c) const {
+    Symmetry s;
+    s.type_ = c.params_.type_;
+    s.transform_ = c.transform_;
+    s.score_ = c.score_;
+    s.patch_a_ = c.a_;
+    s.patch_b_ = c.b_;
+    switch (s.type_) {
+      case SymmetryType::kReflection: {
+        const double a = c.params_.angle_ / kDeg;
+        s.axis_direction_ = Point(std::cos(a), std::sin(a));
+        const Point nu(-std::sin(a), std::cos(a));
+        s.axis_point_ = ref_ + nu * c.params_.offset_;
+        break;
+      }
+      case SymmetryType::kRotation:
+        s.center_ = c.params_.center_;
+        s.angle_deg_ = c.params_.angle_;
+        s.order_ = c.order_;
+        break;
+      case SymmetryType::kTranslation: s.vector_ = c.params_.vector_; break;
+      case SymmetryType::kScaling:
+        s.center_ = c.params_.center_;
+        s.angle_deg_ = c.params_.angle_;
+        s.factor_ = std::exp(c.params_.log_scale_);
+        break;
+    }
+    // Support: the (node, subpath) pairs that either side of the patches lies on.
+    std::map<std::size_t, std::vector<int>> by_node;
+    for (const auto* side : {&c.a_, &c.b_})
+      for (std::uint32_t i : *side) {
+        const SceneCurve& curve = scene_.curves_[s_.runs_[s_.run_[i]].curve_];
+        by_node[curve.node_].push_back(curve.subpath_);
+      }
+    for (auto& [node, subs] : by_node) {
+      std::sort(subs.begin(), subs.end());
+      subs.erase(std::unique(subs.begin(), subs.end()), subs.end());
+      s.support_.push_back({node, subs});
+    }
+    return s;
+  }
+};
+
+}  // namespace
+
+std::vector<Symmetry> detect_symmetries(const Scene& scene, const Samples& samples,
+                                        const std::vector<Match>& matches,
+                                        const SymmetryOptions& options) {
+  if (samples.size() == 0 || matches.empty()) return {};
+  return Detector(scene, samples, matches, options).run();
+}
+
+}  // namespace vecsym

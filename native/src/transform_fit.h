@@ -1,0 +1,35 @@
+#pragma once
+/// Least-squares fits of 2-D similarity transforms to point correspondences (closed form, the
+/// 2-D case of Umeyama 1991). Matching (§4.3) fits each neighbourhood; verification refits each
+/// symmetry to its grown patches.
+#include <vector>
+
+#include "vecsym/geometry.h"
+
+namespace vecsym {
+
+struct TransformFit {
+  Affine transform_;        ///< maps `from` onto `to`
+  double scale_ = 1.0;
+  double angle_ = 0.0;      ///< radians: rotation part (after the mirror for mirrored fits)
+  double rms_ = 0.0;        ///< root-mean-square residual
+  double max_error_ = 0.0;  ///< largest residual
+  bool ok_ = false;         ///< false when the points are degenerate (fewer than 2 distinct)
+};
+
+/// Best map from → to of the form x ↦ s·R·[F]·x + t, F = mirror (x, −y) when `mirrored`, s fixed to
+/// 1 unless `with_scale`. Optional weights (empty: all 1).
+TransformFit fit_similarity(const std::vector<Point>& from, const std::vector<Point>& to,
+                            bool mirrored, bool with_scale, const std::vector<double>& weights = {});
+
+/// Rotation angle (radians) of the linear part of a similarity; for a mirrored one, the angle of
+/// R in R·F.
+double rotation_angle(const Affine& t);
+/// True when the linear part reverses orientation.
+inline bool is_mirrored(const Affine& t) { return t[0] * t[3] - t[1] * t[2] < 0; }
+/// Scale factor of a similarity.
+inline double similarity_scale(const Affine& t) {
+  return std::sqrt(std::abs(t[0] * t[3] - t[1] * t[2]));
+}
+
+}  // namespace vecsym
