@@ -32,29 +32,35 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
   const double nlen = Geom::L2(n);
   std::vector<Value> hits;
   tree_.query(bgi::nearest(BPoint(q[Geom::X], q[Geom::Y]), 4), std::back_inserter(hits));
+  // A sample up to one spacing further away can still have the curve pass within tol of q.
+  const double reach = tol + s_.spacing_;
   std::vector<std::pair<double, std::uint32_t>> sorted;
   for (const Value& v : hits) {
     const double d = std::hypot(bg::get<0>(v.first) - q[Geom::X], bg::get<1>(v.first) - q[Geom::Y]);
-    if (d < tol) sorted.emplace_back(d, v.second);
+    if (d < reach) sorted.emplace_back(d, v.second);
   }
   std::sort(sorted.begin(), sorted.end());
   constexpr double kCos30 = 0.8660254037844386;
   for (const auto& [d, j] : sorted) {
     const bool corner = ((s_.flags_[i] | s_.flags_[j]) & kCornerFlag) != 0;
     if (!corner && nlen > 0 && std::abs(Geom::dot(n / nlen, s_.normal(j))) < kCos30) continue;
-    hit = j;
-    foot = s_.point(j);
-    double best = Geom::L2(foot - q);
+    Point f = s_.point(j);
+    double best = d;
     for (long k : {-1L, 1L}) {
       const long nb = s_.neighbour(j, k);
       if (nb < 0) continue;
-      const Point f = closest_on_segment(s_.point(j), s_.point(std::size_t(nb)), q);
-      const double e = Geom::L2(f - q);
+      const Point g = closest_on_segment(s_.point(j), s_.point(std::size_t(nb)), q);
+      const double e = Geom::L2(g - q);
       if (e < best) {
         best = e;
-        foot = f;
+        f = g;
       }
     }
+    // Allow for the chord error of the polyline between samples (sagitta h²κ/8).
+    const double sagitta = std::min(0.25 * s_.spacing_, s_.spacing_ * s_.spacing_ * std::abs(s_.curvature_[j]) / 8);
+    if (best >= tol + sagitta) continue;
+    hit = j;
+    foot = f;
     return true;
   }
   return false;

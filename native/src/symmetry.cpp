@@ -120,8 +120,11 @@ class Detector {
       : scene_(scene), s_(samples), matches_(matches), o_(options), index_(samples) {
     size_ = samples.scale_.scene_size_ > 0 ? samples.scale_.scene_size_ : 1.0;
     eps_ = o_.distance_tolerance_ * size_;
+    tight_ = std::min(eps_, o_.verify_tolerance_ * size_);
     ref_ = scene.bbox_ ? scene.bbox_->midpoint() : Point(0, 0);
     mark_.assign(samples.size(), 0);
+    node_length_.assign(scene.nodes_.size(), 0.0);
+    for (const SampleRun& run : samples.runs_) node_length_[scene.curves_[run.curve_].node_] += run.length_;
   }
 
   std::vector<Symmetry> run() {
@@ -135,7 +138,7 @@ class Detector {
       for (Candidate& c : found) verified.push_back(std::move(c));
     }
     std::vector<Symmetry> out;
-    for (const Candidate& c : verified) out.push_back(to_symmetry(c));
+    for (const Candidate& c : drop_equivalent(std::move(verified))) out.push_back(to_symmetry(c));
     return out;
   }
 
@@ -145,8 +148,9 @@ class Detector {
   const std::vector<Match>& matches_;
   const SymmetryOptions& o_;
   SampleIndex index_;
-  double size_ = 1.0, eps_ = 0.01;
+  double size_ = 1.0, eps_ = 0.01, tight_ = 0.003;
   Point ref_;
+  std::vector<double> node_length_;  ///< sampled arc length per scene node
   std::vector<std::uint32_t> mark_;  ///< generation marks for "visited"
   std::uint32_t generation_ = 0;
 
@@ -247,13 +251,13 @@ class Detector {
 
   /// Grow patches from the seeds under T (Mitra et al. 2006): walk along each seed's run in both
   /// directions while samples map onto samples; stop after two misses in a row.
-  void grow(const Affine& t, const std::vector<std::uint32_t>& seeds, std::vector<std::uint32_t>& a,
-            std::vector<std::uint32_t>& b, std::vector<Point>& foot) {
+  void grow(const Affine& t, double tolerance, const std::vector<std::uint32_t>& seeds,
+            std::vector<std::uint32_t>& a, std::vector<std::uint32_t>& b, std::vector<Point>& foot) {
     a.clear();
     b.clear();
     foot.clear();
     ++generation_;
-    const double tol = eps_ * std::max(1.0, similarity_scale(t));
+    const double tol = tolerance * std::max(1.0, similarity_scale(t));
     auto visit = [&](std::size_t i) -> bool {
       std::uint32_t hit;
       Point f;
@@ -328,12 +332,13 @@ class Detector {
     Affine t = transform_of(c.params_, ref_);
     std::vector<std::uint32_t> a, b;
     std::vector<Point> foot;
-    for (int round = 0; round < 3; ++round) {
-      grow(t, c.seeds_, a, b, foot);
+    // Two rounds at d_ε from the mode, two at the tight tolerance from the refitted transform.
+    for (double tol : {eps_, eps_, tight_, tight_}) {
+      grow(t, tol, c.seeds_, a, b, foot);
       if (a.size() < 3) return false;
       t = refit(type, a, foot, t);
     }
-    grow(t, c.seeds_, a, b, foot);
+    grow(t, tight_, c.seeds_, a, b, foot);
     c.transform_ = t;
     c.params_ = params_of(type, t, ref_);
     if (trivial(c.params_)) return false;
@@ -342,28 +347,37 @@ class Detector {
     return score(c);
   }
 
-  /// Score: fraction of the arc length of the touched runs that the patches cover (both sides).
+  /// Score (§4.3 verification): how completely the patches cover the curves they touch, the
+  /// mean of both sides' covered fractions of arc length (side b measured through the map, so a
+  /// scaled copy counts its full length).
   bool score(Candidate& c) {
-    ++generation_;
-    double covered = 0.0, length_a = 0.0;
-    std::vector<std::uint32_t> runs;
+    const double scale = similarity_scale(c.transform_);
+    double length_a = 0.0, moved = 0.0;
+    std::vector<std::size_t> nodes_a, nodes_b;
     for (std::size_t k = 0; k < c.a_.size(); ++k) {
       length_a += s_.weight_[c.a_[k]];
-      for (std::uint32_t i : {c.a_[k], c.b_[k]}) {
-        if (mark_[i] == generation_) continue;
-        mark_[i] = generation_;
-        covered += s_.weight_[i];
-        runs.push_back(s_.run_[i]);
-      }
+      moved += s_.weight_[c.a_[k]] * Geom::L2(s_.point(c.a_[k]) * c.transform_ - s_.point(c.a_[k]));
+      nodes_a.push_back(node_of(c.a_[k]));
+      nodes_b.push_back(node_of(c.b_[k]));
     }
-    std::sort(runs.begin(), runs.end());
-    runs.erase(std::unique(runs.begin(), runs.end()), runs.end());
-    double total = 0.0;
-    for (std::uint32_t r : runs) total += s_.runs_[r].length_;
+    auto total = [&](std::vector<std::size_t>& nodes) {
+      std::sort(nodes.begin(), nodes.end());
+      nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+      double sum = 0.0;
+      for (std::size_t n : nodes) sum += node_length_[n];
+      return sum;
+    };
+    const double total_a = total(nodes_a), total_b = total(nodes_b);
+    if (!(total_a > 0) || !(total_b > 0) || !(length_a > 0)) return false;
     c.length_ = length_a;
-    c.score_ = total > 0 ? std::min(1.0, covered / total) : 0.0;
+    c.score_ = 0.5 * (std::min(1.0, length_a / total_a) + std::min(1.0, scale * length_a / total_b));
+    // A map that hardly moves its patch is the identity within tolerance (e.g. a round shape
+    // turned by a few degrees): trivial.
+    if (moved / length_a < o_.min_displacement_ * size_) return false;
     return c.length_ >= o_.min_support_length_ * size_ && c.score_ >= o_.min_score_;
   }
+
+  std::size_t node_of(std::uint32_t i) const { return scene_.curves_[s_.runs_[s_.run_[i]].curve_].node_; }
 
   double strength(const Candidate& c) const { return c.length_ * c.score_; }
 
@@ -405,6 +419,33 @@ class Detector {
     return out;
   }
 
+  /// Across types: a candidate whose map agrees with a stronger one's on its own patch (e.g. a
+  /// rotation by 3° about a far centre that is really a translation) is the same finding.
+  std::vector<Candidate> drop_equivalent(std::vector<Candidate> in) const {
+    std::vector<std::size_t> order(in.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t x, std::size_t y) { return strength(in[x]) > strength(in[y]); });
+    std::vector<char> keep(in.size(), 1);
+    for (std::size_t a = 0; a < order.size(); ++a) {
+      const Candidate& c = in[order[a]];
+      for (std::size_t b = 0; b < a && keep[order[a]]; ++b) {
+        if (!keep[order[b]]) continue;
+        const Candidate& k = in[order[b]];
+        double agree = 0.0, total = 0.0;
+        for (std::uint32_t i : c.a_) {
+          total += s_.weight_[i];
+          if (Geom::L2(s_.point(i) * c.transform_ - s_.point(i) * k.transform_) < 2 * tight_) agree += s_.weight_[i];
+        }
+        if (total > 0 && agree >= 0.8 * total) keep[order[a]] = 0;
+      }
+    }
+    std::vector<Candidate> out;
+    for (std::size_t k = 0; k < in.size(); ++k)
+      if (keep[k]) out.push_back(std::move(in[k]));
+    return out;
+  }
+
   /// Fraction of the patch samples (weighted) that rotation `t` maps onto samples.
   double coverage(const Affine& t, const std::vector<std::uint32_t>& patch) const {
     double hit = 0.0, total = 0.0;
@@ -412,7 +453,7 @@ class Detector {
       std::uint32_t j;
       Point f;
       total += s_.weight_[i];
-      if (index_.maps_onto(i, t, eps_, j, f)) hit += s_.weight_[i];
+      if (index_.maps_onto(i, t, tight_, j, f)) hit += s_.weight_[i];
     }
     return total > 0 ? hit / total : 0.0;
   }

@@ -1,0 +1,346 @@
+/// Symmetry detection (paper §3, §4.3): metamorphic tests on motifs and their copies, rotation
+/// orders, determinism, and the recall/precision evaluation of issue 2 on generated scenes.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include <2geom/transforms.h>
+
+#include "support/scene_builder.h"
+#include "support/scenes.h"
+#include "vecsym/matching.h"
+#include "vecsym/smooth_path.h"
+#include "vecsym/symmetry.h"
+
+using namespace vecsym;
+using vecsym::test::make_scene;
+using vecsym::testing::GeneratedScene;
+using vecsym::testing::Rng;
+using vecsym::testing::TruthSymmetry;
+
+namespace {
+
+/// Sampling → matching → symmetries on shapes given directly (no SVG).
+Detection run(const std::vector<Geom::PathVector>& shapes) {
+  Detection d;
+  d.scene_ = make_scene(shapes);
+  d.samples_ = sample(d.scene_);
+  d.matches_ = match(d.samples_);
+  d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_);
+  return d;
+}
+
+std::vector<Symmetry> of_type(const Detection& d, SymmetryType type) {
+  std::vector<Symmetry> out;
+  for (const Symmetry& s : d.symmetries_)
+    if (s.type_ == type) out.push_back(s);
+  return out;
+}
+
+std::string describe(const Symmetry& s) {
+  char buf[200];
+  switch (s.type_) {
+    case SymmetryType::kReflection:
+      std::snprintf(buf, sizeof buf, "reflection axis (%.2f %.2f) dir (%.3f %.3f) score %.2f",
+                    s.axis_point_[0], s.axis_point_[1], s.axis_direction_[0], s.axis_direction_[1], s.score_);
+      break;
+    case SymmetryType::kRotation:
+      std::snprintf(buf, sizeof buf, "rotation centre (%.2f %.2f) angle %.2f order %d score %.2f",
+                    s.center_[0], s.center_[1], s.angle_deg_, s.order_, s.score_);
+      break;
+    case SymmetryType::kTranslation:
+      std::snprintf(buf, sizeof buf, "translation (%.2f %.2f) score %.2f", s.vector_[0], s.vector_[1], s.score_);
+      break;
+    case SymmetryType::kScaling:
+      std::snprintf(buf, sizeof buf, "scaling centre (%.2f %.2f) factor %.3f angle %.2f score %.2f",
+                    s.center_[0], s.center_[1], s.factor_, s.angle_deg_, s.score_);
+      break;
+  }
+  return buf;
+}
+
+std::string describe(const Detection& d) {
+  std::string out;
+  for (const Symmetry& s : d.symmetries_) out += describe(s) + "\n";
+  return out;
+}
+
+Affine about(Point c, const Affine& linear) { return Geom::Translate(-c) * linear * Geom::Translate(c); }
+
+TruthSymmetry reflection_truth(Point p, Point dir) {
+  TruthSymmetry t{SymmetryType::kReflection};
+  t.point_ = p;
+  t.direction_ = dir;
+  return t;
+}
+TruthSymmetry rotation_truth(Point c, int order) {
+  TruthSymmetry t{SymmetryType::kRotation};
+  t.center_ = c;
+  t.order_ = order;
+  return t;
+}
+TruthSymmetry translation_truth(Point v) {
+  TruthSymmetry t{SymmetryType::kTranslation};
+  t.vector_ = v;
+  return t;
+}
+TruthSymmetry scaling_truth(Point c, double factor) {
+  TruthSymmetry t{SymmetryType::kScaling};
+  t.center_ = c;
+  t.factor_ = factor;
+  return t;
+}
+
+/// Every truth symmetry found, and nothing else of the checked types.
+void check_exact(const Detection& d, const std::vector<TruthSymmetry>& truth) {
+  GeneratedScene g;
+  g.symmetries_ = truth;
+  const auto score = vecsym::testing::score_symmetries(g, d);
+  INFO(describe(d));
+  for (int k = 0; k < 4; ++k) {
+    const auto type = static_cast<SymmetryType>(k);
+    INFO(to_string(type));
+    CHECK(score.recalled_[k] == score.truth_[k]);
+    CHECK(score.correct_[k] == score.detected_[k]);
+  }
+}
+
+Geom::PathVector motif(const std::string& name, const Affine& pose) {
+  return vecsym::testing::motif(name).paths_ * pose;
+}
+
+/// A unique random smooth shape (repeats nowhere), closed or open.
+Geom::PathVector distractor(Rng& rng, Point where, double size) {
+  const int n = rng.integer(4, 7);
+  const bool closed = rng.uniform(0, 1) < 0.6;
+  std::vector<Point> pts;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * kPi * (k + rng.uniform(-0.3, 0.3)) / n;
+    const double r = size * rng.uniform(0.4, 1.0);
+    pts.push_back(where + Point(std::cos(a), std::sin(a)) * r);
+  }
+  return Geom::PathVector(catmull_rom_path(pts, closed));
+}
+
+}  // namespace
+
+TEST_CASE("a heart's own mirror axis is found", "[symmetry]") {
+  for (double angle : {0.0, 0.6, 2.0}) {
+    const Affine pose = Geom::Scale(100) * Geom::Rotate(angle) * Geom::Translate(300, 200);
+    const Detection d = run({motif("heart", pose)});
+    check_exact(d, {reflection_truth(Point(0, 0) * pose, Point(0, 1) * pose.withoutTranslation())});
+  }
+}
+
+TEST_CASE("a motif and its transformed copy: the applied transform is reported", "[symmetry]") {
+  Rng rng(11);
+  for (const std::string name : {"leaf", "hook", "drop", "paisley", "bolt"}) {
+    for (int trial = 0; trial < 3; ++trial) {
+      INFO(name << " trial " << trial);
+      const double size = rng.uniform(60, 120);
+      const Affine pose = Geom::Scale(size) * Geom::Rotate(rng.uniform(-kPi, kPi)) *
+                          Geom::Translate(rng.uniform(0, 500), rng.uniform(0, 500));
+      const Geom::PathVector a = motif(name, pose);
+      const Point c = vecsym::testing::curve_centroid(a);
+      {  // translation
+        const Point v = Point(std::cos(rng.uniform(-kPi, kPi)), std::sin(rng.uniform(-kPi, kPi)));
+        const Point shift = Geom::unit_vector(v) * rng.uniform(2.5, 4) * size;
+        check_exact(run({a, a * Geom::Translate(shift)}), {translation_truth(shift)});
+      }
+      {  // rotation about a point away from the motif
+        const double turn = rng.uniform(20, 160) * (rng.uniform(0, 1) < 0.5 ? -1 : 1) * kDegree;
+        const Point centre = c + Point(rng.uniform(1.5, 2.5) * size, 0) * Geom::Rotate(rng.uniform(-kPi, kPi));
+        check_exact(run({a, a * about(centre, Geom::Rotate(turn))}),
+                    {rotation_truth(centre, std::abs(turn - kPi) < 1e-9 ? 2 : 0)});
+      }
+      {  // reflection across an axis beside the motif
+        const double axis = rng.uniform(0, kPi);
+        const Point dir(std::cos(axis), std::sin(axis));
+        const Point on_axis = c + Geom::rot90(dir) * rng.uniform(1.2, 2.0) * size;
+        const Affine mirror = about(on_axis, Geom::Rotate(-axis) * Geom::Scale(1, -1) * Geom::Rotate(axis));
+        check_exact(run({a, a * mirror}), {reflection_truth(on_axis, dir)});
+      }
+      {  // scaling about a centre, with a turn
+        const double factor = rng.uniform(1.4, 2.2);
+        const Point centre = c + Point(rng.uniform(1.0, 1.5) * size, 0) * Geom::Rotate(rng.uniform(-kPi, kPi));
+        const Affine map = about(centre, Geom::Rotate(rng.uniform(-kPi, kPi)) * Geom::Scale(factor));
+        check_exact(run({a, a * map}), {scaling_truth(centre, factor)});
+      }
+    }
+  }
+}
+
+TEST_CASE("rotating or scaling the whole scene transforms the result the same way", "[symmetry]") {
+  const Affine pose = Geom::Scale(80) * Geom::Rotate(0.4) * Geom::Translate(100, 50);
+  const Geom::PathVector a = motif("leaf", pose);
+  const Point centre(260, 180);
+  const Affine mirror = about(centre, Geom::Rotate(-0.3) * Geom::Scale(1, -1) * Geom::Rotate(0.3));
+  const std::vector<Geom::PathVector> shapes = {a, a * about(centre, Geom::Rotate(1.1)), a * mirror,
+                                                motif("heart", Geom::Scale(70) * Geom::Translate(500, 420))};
+  const Detection base = run(shapes);
+  REQUIRE(base.symmetries_.size() >= 3);
+  for (const Affine& whole : {Affine(Geom::Rotate(0.9) * Geom::Translate(40, -30)), Affine(Geom::Scale(3.5)),
+                              Affine(Geom::Scale(0.2) * Geom::Rotate(-2.0))}) {
+    const Detection moved = run(vecsym::test::transformed(shapes, whole));
+    GeneratedScene g;
+    for (const Symmetry& s : base.symmetries_) {
+      TruthSymmetry t{s.type_};
+      t.point_ = s.axis_point_ * whole;
+      t.direction_ = s.axis_direction_ * whole.withoutTranslation();
+      t.center_ = s.center_ * whole;
+      t.order_ = s.order_;
+      t.vector_ = s.vector_ * whole.withoutTranslation();
+      t.factor_ = s.factor_;
+      g.symmetries_.push_back(t);
+    }
+    const auto score = vecsym::testing::score_symmetries(g, moved);
+    INFO("base:\n" << describe(base) << "moved:\n" << describe(moved));
+    for (int k = 0; k < 4; ++k) {
+      CHECK(score.recalled_[k] == score.truth_[k]);
+      CHECK(score.detected_[k] == score.truth_[k]);
+    }
+  }
+}
+
+TEST_CASE("rotation order n = 2…12", "[symmetry]") {
+  for (int n = 2; n <= 12; ++n) {
+    INFO("n = " << n);
+    const Point centre(400, 300);
+    const double size = std::min(70.0, 200 * std::sin(kPi / n) * 0.7);
+    const Affine pose = Geom::Scale(size) * Geom::Rotate(0.3 * n) * Geom::Translate(centre + Point(0, -200));
+    std::vector<Geom::PathVector> shapes;
+    for (int k = 0; k < n; ++k) shapes.push_back(motif("drop", pose * about(centre, Geom::Rotate(2 * kPi * k / n))));
+    const Detection d = run(shapes);
+    check_exact(d, {rotation_truth(centre, n)});
+    const auto rotations = of_type(d, SymmetryType::kRotation);
+    REQUIRE(rotations.size() == 1);
+    CHECK(rotations[0].angle_deg_ == Approx(360.0 / n));
+    CHECK(rotations[0].support_.size() == std::size_t(n));
+  }
+}
+
+TEST_CASE("a row reports its base period, not the multiples", "[symmetry]") {
+  const Affine pose = Geom::Scale(60) * Geom::Rotate(1.0) * Geom::Translate(100, 100);
+  const Point step(130, 35);
+  std::vector<Geom::PathVector> shapes;
+  for (int k = 0; k < 5; ++k) shapes.push_back(motif("hook", pose * Geom::Translate(step * k)));
+  check_exact(run(shapes), {translation_truth(step)});
+}
+
+TEST_CASE("detection is deterministic", "[symmetry]") {
+  const Affine pose = Geom::Scale(80) * Geom::Translate(100, 50);
+  const std::vector<Geom::PathVector> shapes = {motif("paisley", pose),
+                                                motif("paisley", pose * about(Point(300, 200), Geom::Rotate(2.0))),
+                                                motif("heart", Geom::Scale(60) * Geom::Translate(400, 400))};
+  const Detection a = run(shapes), b = run(shapes);
+  REQUIRE(a.matches_.size() == b.matches_.size());
+  for (std::size_t k = 0; k < a.matches_.size(); ++k) {
+    CHECK(a.matches_[k].i_ == b.matches_[k].i_);
+    CHECK(a.matches_[k].j_ == b.matches_[k].j_);
+  }
+  CHECK(describe(a) == describe(b));
+  REQUIRE_FALSE(a.symmetries_.empty());
+}
+
+namespace {
+
+/// Scene `index` of the evaluation set: a 2×2 grid of cells; three hold a group of one motif
+/// (mirrored pair, full ring, row, or scaled copy) in a random pose, one holds a lone
+/// self-symmetric motif; unique distractor shapes are scattered around.
+std::pair<std::vector<Geom::PathVector>, std::vector<TruthSymmetry>> evaluation_scene(int index) {
+  Rng rng(1000 + index);
+  std::vector<std::string> names = {"leaf", "hook", "drop", "paisley", "wave", "fern", "bolt"};
+  std::vector<Geom::PathVector> shapes;
+  std::vector<TruthSymmetry> truth;
+  const double cell = 500;
+  const int lone = rng.integer(0, 3);
+  for (int c = 0; c < 4; ++c) {
+    const Point mid((c % 2 + 0.5) * cell, (c / 2 + 0.5) * cell);
+    if (c == lone) {
+      const bool heart = rng.uniform(0, 1) < 0.5;
+      const Affine pose = Geom::Scale(rng.uniform(80, 140)) * Geom::Rotate(rng.uniform(-kPi, kPi)) *
+                          Geom::Translate(mid + Point(rng.uniform(-50, 50), rng.uniform(-50, 50)));
+      const vecsym::testing::Motif m = vecsym::testing::motif(heart ? "heart" : "arrow");
+      shapes.push_back(m.paths_ * pose);
+      truth.push_back(reflection_truth(Point(0, 0) * pose,
+                                       (heart ? Point(0, 1) : Point(1, 0)) * pose.withoutTranslation()));
+      shapes.push_back(distractor(rng, mid + Point(rng.uniform(-1, 1) > 0 ? 170 : -170, 170), 50));
+      continue;
+    }
+    const std::size_t pick = std::size_t(rng.integer(0, int(names.size()) - 1));
+    const std::string name = names[pick];
+    names.erase(names.begin() + long(pick));  // one motif per group: no symmetries across groups
+    const int group = (index + c) % 4;
+    const double spin = rng.uniform(-kPi, kPi);
+    if (group == 0) {  // mirrored pair
+      const double axis = rng.uniform(0, kPi);
+      const Point dir(std::cos(axis), std::sin(axis));
+      const double size = rng.uniform(70, 110);
+      const Affine pose = Geom::Scale(size) * Geom::Rotate(spin) *
+                          Geom::Translate(mid + Geom::rot90(dir) * size * rng.uniform(1.1, 1.6) + dir * rng.uniform(-40, 40));
+      shapes.push_back(motif(name, pose));
+      shapes.push_back(motif(name, pose * about(mid, Geom::Rotate(-axis) * Geom::Scale(1, -1) * Geom::Rotate(axis))));
+      truth.push_back(reflection_truth(mid, dir));
+    } else if (group == 1) {  // full ring
+      const int n = rng.integer(2, 8);
+      const double radius = rng.uniform(150, 190);
+      const double size = std::min(100.0, 2 * radius * std::sin(kPi / n) * 0.6);
+      const Affine pose = Geom::Scale(size) * Geom::Rotate(spin) * Geom::Translate(mid + Point(0, -radius));
+      for (int k = 0; k < n; ++k) shapes.push_back(motif(name, pose * about(mid, Geom::Rotate(2 * kPi * k / n))));
+      truth.push_back(rotation_truth(mid, n));
+    } else if (group == 2) {  // row
+      const int n = rng.integer(2, 4);
+      const double size = rng.uniform(60, 80);
+      const double dir = rng.uniform(-kPi, kPi);
+      const Point v = Point(std::cos(dir), std::sin(dir)) * std::min(rng.uniform(1.8, 2.6) * size, 360.0 / (n - 1));
+      const Affine pose = Geom::Scale(size) * Geom::Rotate(spin) * Geom::Translate(mid - v * ((n - 1) / 2.0));
+      for (int k = 0; k < n; ++k) shapes.push_back(motif(name, pose * Geom::Translate(v * k)));
+      truth.push_back(translation_truth(v));
+    } else {  // scaled, turned copy
+      const double factor = rng.uniform(1.4, 2.0);
+      const double size = rng.uniform(50, 65);
+      const Point centre = mid + Point(rng.uniform(-40, 40), rng.uniform(-40, 40));
+      const Point at = centre + Point(std::cos(spin), std::sin(spin)) * rng.uniform(1.3, 1.7) * size;
+      const Affine pose = Geom::Scale(size) * Geom::Rotate(rng.uniform(-kPi, kPi)) * Geom::Translate(at);
+      shapes.push_back(motif(name, pose));
+      shapes.push_back(motif(name, pose * about(centre, Geom::Rotate(rng.uniform(-kPi, kPi)) * Geom::Scale(factor))));
+      truth.push_back(scaling_truth(centre, factor));
+    }
+  }
+  // Unrelated shapes in the corners of the canvas, away from the groups.
+  for (const Point corner : {Point(40, 40), Point(960, 40), Point(40, 960), Point(960, 960)})
+    shapes.push_back(distractor(rng, corner, 35));
+  return {shapes, truth};
+}
+
+}  // namespace
+
+TEST_CASE("recall and precision on generated scenes (issue 2)", "[symmetry][evaluation]") {
+  vecsym::testing::SymmetryScore total;
+  const int scenes = 40;
+  for (int index = 0; index < scenes; ++index) {
+    auto [shapes, truth] = evaluation_scene(index);
+    const Detection d = run(shapes);
+    GeneratedScene g;
+    g.symmetries_ = truth;
+    const auto score = vecsym::testing::score_symmetries(g, d);
+    for (int k = 0; k < 4; ++k)
+      if (score.recalled_[k] != score.truth_[k] || score.correct_[k] != score.detected_[k]) {
+        std::string expected;
+        for (const TruthSymmetry& t : truth) expected += std::string(" ") + to_string(t.type_);
+        WARN("scene " << index << " expected" << expected << "\nfound:\n" << describe(d));
+        break;
+      }
+    total.add(score);
+  }
+  for (int k = 0; k < 4; ++k) {
+    const auto type = static_cast<SymmetryType>(k);
+    WARN(to_string(type) << ": recall " << total.recall(type) << " (" << total.recalled_[k] << "/"
+                         << total.truth_[k] << "), precision " << total.precision(type) << " ("
+                         << total.correct_[k] << "/" << total.detected_[k] << ")");
+    CHECK(total.truth_[k] > 0);
+    CHECK(total.recall(type) >= 0.9);
+    CHECK(total.precision(type) >= 0.9);
+  }
+}
