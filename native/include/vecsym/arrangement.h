@@ -36,15 +36,24 @@ struct Arrangement {
 
 struct ArrangementOptions {
   /// Mean-shift window in the distance dimension as a fraction of scene size (paper §5: ~1/10).
+  /// It bounds the window; the window at distance d is min(distance_tolerance_·d, this·scene).
   double cluster_window_ = 0.1;
-  /// Relative tolerance on distance (and d/w) when assigning pairs to a cluster (default 0.1).
+  /// Relative half-width of the distance (and d/w) window of mean-shift and of a cluster
+  /// (default 0.1).
   double distance_tolerance_ = 0.1;
   /// Fewest elements in an arrangement (default 3).
   int min_elements_ = 3;
   /// Relative tolerance on the scale factor between consecutive elements (default 0.05).
   double scale_tolerance_ = 0.05;
-  /// Largest turn (degrees) between consecutive steps of a path (default 60).
-  double max_turn_deg_ = 60.0;
+  /// Largest turn (degrees) between consecutive steps of a path (default 80: a ring of 5 turns
+  /// by 72° per step, the cross step between two parallel rows by 90°).
+  double max_turn_deg_ = 80.0;
+  /// Largest change of the turn (degrees) between consecutive steps: paths bend steadily; an end
+  /// that breaks off more sharply is a stray and is cut off (default 45).
+  double max_turn_change_deg_ = 45.0;
+  /// Centroids paired with each centroid: its nearest neighbours of the same class (default 10).
+  /// The base spacing is among the first few; farther pairs would be redundant chords (§4.4).
+  int neighbours_ = 10;
   /// Straightness (max deviation ÷ length) under which a row is `linear` (default 0.01).
   double linear_tolerance_ = 0.01;
   /// Circle fit residual ÷ radius under which a ring is `circular` (default 0.02).

@@ -43,6 +43,10 @@ struct Element {
 struct ElementClass {
   std::vector<std::size_t> elements_;  ///< indices into Elements::elements_
   std::size_t prototype_ = 0;          ///< index of the prototype element
+  /// The prototype is mirror-symmetric itself: self_reflection_ maps it onto itself. Then every
+  /// element has a second, mirrored frame, and §4.5 pairs may use either.
+  bool symmetric_ = false;
+  Affine self_reflection_;
 };
 
 struct Elements {
@@ -62,6 +66,10 @@ struct ElementOptions {
   double gap_distance_ = 0.0;
   double gap_angle_ = 30.0;
 };
+
+/// The frame (angle, scale, mirrored) of a map from the prototype: mirrored when it reverses
+/// orientation; angle and scale of its linear part after the mirror about the x axis.
+Frame frame_from_affine(const Affine& from_prototype);
 
 /// Elements of the scene from the verified matches (paper §4.4).
 Elements find_elements(const Scene& scene, const Samples& samples,
