@@ -1,0 +1,16 @@
+// The list of subcommands (command.h): one line per command, each defined in its own file.
+#include "command.h"
+
+namespace vecsym {
+
+Command detect_command();
+Command clear_command();
+
+std::vector<Command> all_commands() {
+  return {
+      detect_command(),
+      clear_command(),
+  };
+}
+
+}  // namespace vecsym
