@@ -71,8 +71,8 @@ void ungroup(pugi::xml_node group) {
 }
 
 void collect_ids(pugi::xml_node node, std::set<std::string>& out) {
-  if (auto id = node.attribute("id")) out.insert(id.value());
-  for (pugi::xml_node d : node.select_nodes(".//*[@id]")) out.insert(d.attribute("id").value());
+  for (auto n : elements_preorder(node))
+    if (auto id = n.attribute("id")) out.insert(id.value());
 }
 
 }  // namespace

@@ -97,7 +97,8 @@ Command detect_command() {
         app.add_flag("--overlay", state->tag_.overlay_,
                      "draw the locked 'vecsym detections' layer" + default_text("true"));
         app.add_option("--overlay-width", state->tag_.overlay_options_.stroke_width_,
-                       "overlay stroke width, fraction of scene size" + default_text("0.002"));
+                       "overlay stroke width, fraction of scene size" +
+                           default_text(CLI::detail::to_string(state->tag_.overlay_options_.stroke_width_)));
         app.add_option_function<std::string>(
                "--symmetry-colour",
                [state](const std::string& text) {
