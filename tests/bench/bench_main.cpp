@@ -1,0 +1,388 @@
+// vecsym_bench: times the whole `vecsym detect --format=json` process on real drawings and on
+// generated scenes of growing size, next to a no-op inkex effect, and prints the tables of
+// issue 7 (wall time, stages, peak RSS, counts, log-log slope, targets). Always exits 0 once
+// the tables are printed: a benchmark reports, it does not judge.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "machine.h"
+#include "measure.h"
+#include "process.h"
+#include "scene_layout.h"
+#include "table.h"
+#include "vecsym/options.h"
+
+namespace fs = std::filesystem;
+
+namespace vecsym::bench {
+namespace {
+
+/// Real drawings: (label, path under the openclipart svg folder). The wreath comes first.
+struct Drawing {
+  const char* label_;
+  const char* path_;
+};
+constexpr Drawing kDrawings[] = {
+    {"wreath", "decorations/wreath_of_evergreen_with_red_berries_01.svg"},
+    {"holly wreath", "decorations/evergreen_wreath_with_large_holly_01.svg"},
+    {"gold chain", "signs_and_symbols/money/gold_chain_curved_as_a__01.svg"},
+    {"heart tiles", "recreation/holiday/valentines/heart_tiles_jon_phillips_01.svg"},
+    {"geometric tiles", "decorations/motivo_geometrico_archit_01.svg"},
+};
+constexpr const char* kWreath = "wreath";
+
+const std::vector<int> kDefaultSizes = {10, 30, 100, 300, 1000, 3000};
+constexpr int kQuickMaxSize = 100;
+constexpr int kDefaultStageRuns = 3;
+constexpr const char* kSeriesDefaults = "defaults";  ///< plain `vecsym detect --format=json`
+constexpr const char* kSeriesPerTile = "per-tile";   ///< scene-size fractions scaled to one tile
+
+// Targets of issue 7.
+constexpr double kWreathMedianMs = 50.0;
+constexpr double kWreathSpeedup = 5.0;
+constexpr int kLargeN = 3000;
+constexpr double kLargeMedianMs = 3000.0;
+constexpr int kSlopeFrom = 100, kSlopeTo = 3000;
+constexpr double kMaxSlope = 1.3;
+constexpr double kLargeRssMb = 300.0;
+
+struct Row {
+  Case case_;
+  CaseResult result_;
+  bool skipped_ = false;
+};
+
+/// Options of the per-tile series: every option given as a fraction of the scene size is scaled
+/// by tile/canvas, so that each tile is sampled and matched as finely as a one-tile scene is.
+std::vector<std::string> per_tile_options(double factor) {
+  std::vector<std::string> out;
+  DetectOptions defaults;
+  for_each_option(defaults, [&](const OptionInfo& o) {
+    auto* value = std::get_if<double*>(&o.ref_);
+    if (!value || std::string(o.help_).find("fraction of scene size") == std::string::npos) return;
+    std::ostringstream arg;
+    arg.precision(6);
+    arg << "--" << o.name_ << "=" << **value * factor;
+    out.push_back(arg.str());
+  });
+  return out;
+}
+
+std::string ms(const Summary& s, double Summary::*field) { return s.count_ ? fixed(s.*field, 1) : "-"; }
+
+std::string count(const CaseResult& r, const char* key) {
+  auto it = r.document_.find(key);
+  return it == r.document_.end() ? "-" : fixed(it->second, 0);
+}
+
+void print_main_table(const std::vector<Row>& rows, bool inkex) {
+  std::vector<std::string> headers = {"case", "KB", "N", "curves", "samples", "matches", "median ms", "min",
+                                      "max", "runs", "RSS MB"};
+  if (inkex) headers.insert(headers.end(), {"inkex ms", "inkex min", "inkex/vecsym"});
+  Table t(headers);
+  for (const Row& row : rows) {
+    const CaseResult& r = row.result_;
+    std::vector<std::string> cells = {row.case_.name_, fixed(r.file_kb_, 0),
+                                      row.case_.n_ ? std::to_string(row.case_.n_) : "-"};
+    if (row.skipped_) {
+      cells.push_back("skipped: a smaller N of this series timed out");
+      t.add(cells);
+      continue;
+    }
+    cells.insert(cells.end(), {count(r, "curves"), count(r, "samples"), count(r, "matches"),
+                               ms(r.wall_ms_, &Summary::median_), ms(r.wall_ms_, &Summary::min_),
+                               ms(r.wall_ms_, &Summary::max_), std::to_string(r.wall_ms_.count_),
+                               r.wall_ms_.count_ ? fixed(r.max_rss_mb_, 1) : "-"});
+    if (inkex) {
+      if (r.inkex_ms_) {
+        cells.insert(cells.end(), {ms(*r.inkex_ms_, &Summary::median_), ms(*r.inkex_ms_, &Summary::min_)});
+        cells.push_back(r.wall_ms_.count_ && r.wall_ms_.median_ > 0
+                            ? fixed(r.inkex_ms_->median_ / r.wall_ms_.median_, 1) + "x"
+                            : "-");
+      } else {
+        cells.insert(cells.end(), {"-", "-", "-"});
+      }
+    }
+    t.add(cells);
+  }
+  t.print(std::cout);
+}
+
+void print_stage_table(const std::vector<Row>& rows, int stage_runs) {
+  std::vector<std::string> stages;
+  for (const Row& row : rows)
+    for (const auto& s : row.result_.stage_order_)
+      if (std::find(stages.begin(), stages.end(), s) == stages.end()) stages.push_back(s);
+  stages = pipeline_order(stages);
+  const bool has_total = std::find(stages.begin(), stages.end(), "total") != stages.end();
+  std::vector<std::string> headers = {"case"};
+  headers.insert(headers.end(), stages.begin(), stages.end());
+  if (has_total) headers.push_back("outside");
+  Table t(headers);
+  for (const Row& row : rows) {
+    if (row.skipped_ || row.result_.stages_ms_.empty()) continue;
+    std::vector<std::string> cells = {row.case_.name_};
+    for (const auto& s : stages) {
+      auto it = row.result_.stages_ms_.find(s);
+      cells.push_back(it == row.result_.stages_ms_.end() ? "-" : fixed(it->second.median_, 1));
+    }
+    if (has_total) {
+      auto total = row.result_.stages_ms_.find("total");
+      cells.push_back(total != row.result_.stages_ms_.end() && row.result_.wall_ms_.count_
+                          ? fixed(row.result_.wall_ms_.median_ - total->second.median_, 1)
+                          : "-");
+    }
+    t.add(cells);
+  }
+  std::cout << "\nStage times, ms: the report's timing_ms, median of " << stage_runs
+            << " --timing run(s); outside = wall median − total (exec, load, parse, report, exit)\n";
+  t.print(std::cout);
+}
+
+/// N and median wall time of the successful rows of one series.
+void series_points(const std::vector<Row>& rows, const std::string& series, std::vector<double>& n,
+                   std::vector<double>& t) {
+  for (const Row& row : rows)
+    if (row.case_.series_ == series && !row.skipped_ && row.result_.wall_ms_.count_) {
+      n.push_back(row.case_.n_);
+      t.push_back(row.result_.wall_ms_.median_);
+    }
+}
+
+std::optional<double> series_slope(const std::vector<Row>& rows, const std::string& series, double lo, double hi) {
+  std::vector<double> n, t;
+  series_points(rows, series, n, t);
+  return log_log_slope(n, t, lo, hi);
+}
+
+const Row* find_row(const std::vector<Row>& rows, const std::string& series, int n, const std::string& name = "") {
+  for (const Row& row : rows)
+    if (row.case_.series_ == series && row.case_.n_ == n && (name.empty() || row.case_.name_ == name))
+      return &row;
+  return nullptr;
+}
+
+std::string slope_text(const std::optional<double>& s) { return s ? fixed(*s, 2) : "-"; }
+
+void print_slopes(const std::vector<Row>& rows, const std::vector<std::string>& series) {
+  std::cout << "\nLog-log slope of median wall time against N (least squares)\n";
+  Table t({"series", "N " + std::to_string(kSlopeFrom) + ".." + std::to_string(kSlopeTo), "all N",
+           "samples slope (all N)"});
+  for (const auto& s : series) {
+    std::vector<double> n, samples;
+    for (const Row& row : rows)
+      if (row.case_.series_ == s && !row.skipped_ && row.result_.document_.count("samples")) {
+        n.push_back(row.case_.n_);
+        samples.push_back(row.result_.document_.at("samples"));
+      }
+    t.add({s, slope_text(series_slope(rows, s, kSlopeFrom, kSlopeTo)), slope_text(series_slope(rows, s, 0, 1e300)),
+           slope_text(log_log_slope(n, samples, 0, 1e300))});
+  }
+  t.print(std::cout);
+}
+
+void print_targets(const std::vector<Row>& rows, const std::vector<std::string>& series) {
+  std::cout << "\nTargets (issue 7; informative, the exit code does not depend on them)\n";
+  Table t({"target", "measured", "limit", "result"});
+  auto verdict = [](std::optional<double> v, bool pass) { return !v ? "n/a" : pass ? "PASS" : "FAIL"; };
+  auto add = [&](const std::string& name, std::optional<double> v, const std::string& unit, bool at_most,
+                 double limit, int digits) {
+    const bool pass = v && (at_most ? *v <= limit : *v >= limit);
+    t.add({name, v ? fixed(*v, digits) + unit : "-", std::string(at_most ? "≤ " : "≥ ") + fixed(limit, digits) + unit,
+           verdict(v, pass)});
+  };
+  const Row* wreath = find_row(rows, "drawing", 0, kWreath);
+  std::optional<double> wreath_ms, wreath_ratio;
+  if (wreath && wreath->result_.wall_ms_.count_) {
+    wreath_ms = wreath->result_.wall_ms_.median_;
+    if (wreath->result_.inkex_ms_ && *wreath_ms > 0) wreath_ratio = wreath->result_.inkex_ms_->median_ / *wreath_ms;
+  }
+  add("wreath median", wreath_ms, " ms", true, kWreathMedianMs, 1);
+  add("wreath: inkex no-op / vecsym", wreath_ratio, "x", false, kWreathSpeedup, 1);
+  for (const auto& s : series) {
+    const Row* large = find_row(rows, s, kLargeN);
+    std::optional<double> large_ms, large_rss;
+    if (large && !large->skipped_ && large->result_.wall_ms_.count_) {
+      large_ms = large->result_.wall_ms_.median_;
+      large_rss = large->result_.max_rss_mb_;
+    } else if (large && (large->skipped_ || large->result_.timed_out_)) {
+      large_ms = 1e300;  // did not finish: fails the time target
+    }
+    const std::string tag = " (" + s + ")";
+    if (large_ms && *large_ms >= 1e300)
+      t.add({"N=" + std::to_string(kLargeN) + " median" + tag, "timeout", "≤ " + fixed(kLargeMedianMs, 0) + " ms",
+             "FAIL"});
+    else
+      add("N=" + std::to_string(kLargeN) + " median" + tag, large_ms, " ms", true, kLargeMedianMs, 0);
+    add("slope N " + std::to_string(kSlopeFrom) + ".." + std::to_string(kSlopeTo) + tag,
+        series_slope(rows, s, kSlopeFrom, kSlopeTo), "", true, kMaxSlope, 2);
+    add("peak RSS at N=" + std::to_string(kLargeN) + tag, large_rss, " MB", true, kLargeRssMb, 0);
+  }
+  t.print(std::cout);
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : sep) + s;
+  return out;
+}
+
+}  // namespace
+}  // namespace vecsym::bench
+
+int main(int argc, char** argv) {
+  using namespace vecsym::bench;
+  CLI::App app{"vecsym_bench: wall time, stages, peak RSS and counts of `vecsym detect --format=json`, "
+               "next to a no-op inkex effect (issue 7)"};
+  BenchConfig config;
+  config.exe_ = VECSYM_BENCH_EXE;
+  config.python_ = "/usr/bin/python3";
+  config.inkex_dir_ = "/usr/share/inkscape/extensions";
+  config.inkex_script_ = VECSYM_BENCH_INKEX_SCRIPT;
+  std::string drawings_dir = "/usr/share/openclipart/svg", work_dir, scene_exe = VECSYM_BENCH_SCENE_EXE;
+  std::vector<int> sizes = kDefaultSizes;
+  std::vector<std::string> series = {kSeriesDefaults, kSeriesPerTile};
+  bool quick = false, no_inkex = false, no_drawings = false;
+  int stage_runs = kDefaultStageRuns;
+  double timeout_s = static_cast<double>(config.timeout_.count()) / 1000.0;
+  app.add_flag("--quick", quick, "smoke run: N <= " + std::to_string(kQuickMaxSize) +
+                                     ", 1 run each, inkex skipped when absent");
+  app.add_option("--exe", config.exe_, "the vecsym executable")->capture_default_str();
+  app.add_option("--runs", config.runs_, "timed runs per case (median, min, max)")->capture_default_str();
+  app.add_option("--stage-runs", stage_runs, "--timing runs per case for the stage table")->capture_default_str();
+  app.add_option("--sizes", sizes, "generated scene sizes N")->delimiter(',')->capture_default_str();
+  app.add_option("--series", series, "generated series: defaults, per-tile")->delimiter(',')->capture_default_str();
+  app.add_option("--scene-exe", scene_exe, "the scene generator")->capture_default_str();
+  app.add_option("--drawings-dir", drawings_dir, "openclipart svg folder")->capture_default_str();
+  app.add_flag("--no-drawings", no_drawings, "skip the real drawings");
+  app.add_flag("--no-inkex", no_inkex, "do not time the inkex no-op");
+  app.add_option("--python", config.python_, "python with Inkscape's inkex")->capture_default_str();
+  app.add_option("--inkex-dir", config.inkex_dir_, "PYTHONPATH for inkex")->capture_default_str();
+  app.add_option("--inkex-script", config.inkex_script_, "the no-op effect")->capture_default_str();
+  app.add_option("--timeout", timeout_s, "seconds before a run is killed")->capture_default_str();
+  app.add_option("--workdir", work_dir, "where generated scenes are written (default: a new temp dir)");
+  CLI11_PARSE(app, argc, argv);
+
+  if (quick) {
+    config.runs_ = 1;
+    stage_runs = 1;
+    std::erase_if(sizes, [](int n) { return n > kQuickMaxSize; });
+  }
+  config.stage_runs_ = std::max(1, stage_runs);
+  config.runs_ = std::max(1, config.runs_);
+  config.timeout_ = std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));
+  if (!fs::exists(config.exe_)) {
+    std::cerr << "vecsym_bench: no executable at " << config.exe_ << "\n";
+    return 1;
+  }
+  std::string inkex_note;
+  config.inkex_ = !no_inkex;
+  if (config.inkex_ && !(fs::exists(config.python_) && fs::exists(config.inkex_script_) &&
+                         fs::exists(fs::path(config.inkex_dir_) / "inkex"))) {
+    config.inkex_ = false;
+    inkex_note = "inkex no-op skipped: " + config.python_ + ", " + config.inkex_script_ + " or " +
+                 config.inkex_dir_ + "/inkex missing";
+  }
+  if (work_dir.empty()) {
+    std::string tmpl = (fs::temp_directory_path() / "vecsym-bench-XXXXXX").string();
+    if (!mkdtemp(tmpl.data())) {
+      std::cerr << "vecsym_bench: cannot create a temp dir\n";
+      return 1;
+    }
+    work_dir = tmpl;
+  }
+  fs::create_directories(work_dir);
+  config.scratch_dir_ = work_dir;
+
+  // The cases: drawings first, then each generated series by increasing N.
+  std::vector<Row> rows;
+  std::vector<std::string> notes;
+  if (!inkex_note.empty()) notes.push_back(inkex_note);
+  if (!no_drawings)
+    for (const Drawing& d : kDrawings) {
+      const fs::path path = fs::path(drawings_dir) / d.path_;
+      if (fs::exists(path)) rows.push_back({{d.label_, "drawing", path.string(), 0, {}}, {}});
+      else notes.push_back(std::string("drawing missing: ") + path.string());
+    }
+  std::sort(sizes.begin(), sizes.end());
+  sizes.erase(std::unique(sizes.begin(), sizes.end()), sizes.end());
+  for (int n : sizes) {
+    const SceneLayout layout = scene_layout(n);
+    const fs::path path = fs::path(work_dir) / ("generated-" + std::to_string(n) + ".svg");
+    const ProcessResult made = run_process({{scene_exe, std::to_string(n), path.string()}, {}, "/dev/null"});
+    if (!made.ok()) {
+      std::cerr << "vecsym_bench: " << scene_exe << " " << n << " failed: " << made.stderr_ << "\n";
+      return 1;
+    }
+    for (const auto& s : series) {
+      Case c{"gen N=" + std::to_string(n) + " " + s, s, path.string(), n, {}};
+      if (s == kSeriesPerTile) c.options_ = per_tile_options(layout.tile_ / layout.canvas_);
+      else if (s != kSeriesDefaults) {
+        std::cerr << "vecsym_bench: unknown series " << s << "\n";
+        return 2;
+      }
+      rows.push_back({c, {}});
+    }
+  }
+
+  const Machine machine = this_machine();
+  const std::string load_start = load_average();
+  std::set<std::string> timed_out_series;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    Row& row = rows[i];
+    std::cerr << "[" << i + 1 << "/" << rows.size() << "] " << row.case_.name_ << " … " << std::flush;
+    if (timed_out_series.count(row.case_.series_)) {
+      row.skipped_ = true;
+      std::cerr << "skipped\n";
+      continue;
+    }
+    // The inkex no-op depends only on the file: time it once per file.
+    const Row* same_file = nullptr;
+    for (std::size_t j = 0; j < i; ++j)
+      if (rows[j].case_.path_ == row.case_.path_ && rows[j].result_.inkex_ms_) same_file = &rows[j];
+    BenchConfig case_config = config;
+    case_config.inkex_ = config.inkex_ && !same_file;
+    row.result_ = measure_case(row.case_, case_config);
+    if (same_file) row.result_.inkex_ms_ = same_file->result_.inkex_ms_;
+    if (row.result_.timed_out_ && row.case_.series_ != "drawing") timed_out_series.insert(row.case_.series_);
+    if (!row.result_.error_.empty()) notes.push_back(row.case_.name_ + ": " + row.result_.error_);
+    std::cerr << (row.result_.wall_ms_.count_ ? fixed(row.result_.wall_ms_.median_, 1) + " ms" : "failed") << "\n";
+  }
+  const std::string load_end = load_average();
+
+  std::cout << "vecsym_bench: " << machine.cpu_ << ", " << machine.cores_ << " logical CPUs, "
+            << fixed(machine.memory_gb_, 0) << " GB, " << machine.kernel_ << "\n"
+            << "load average at start " << load_start << ", at end " << load_end;
+  if (load_now() > 0.5 * machine.cores_) std::cout << " (busy machine: timings are noisy, compare min columns)";
+  std::cout << "\nexe " << config.exe_ << "; " << config.runs_ << " timed run(s) per case; generated scenes in "
+            << work_dir << "\n";
+  std::cout << "wall time: `vecsym detect --format=json FILE > /dev/null`, spawn to reaped; RSS: largest ru_maxrss";
+  if (config.inkex_)
+    std::cout << "\ninkex: PYTHONPATH=" << config.inkex_dir_ << " " << config.python_ << " " << config.inkex_script_
+              << " FILE > /dev/null, runs alternating with vecsym's";
+  const SceneLayout largest = scene_layout(sizes.empty() ? 1 : sizes.back());
+  std::cout << "\nseries: " << kSeriesDefaults << " = no options; " << kSeriesPerTile
+            << " = every 'fraction of scene size' option × tile/canvas, e.g. at N=" << sizes.back() << ": "
+            << (sizes.empty() ? "" : join(per_tile_options(largest.tile_ / largest.canvas_), " ")) << "\n";
+  const ProcessResult floor = run_process({{"/bin/true"}, {}, "/dev/null"});
+  std::cout << "RSS floor (the same measurement of /bin/true): " << fixed(floor.max_rss_mb_, 1) << " MB\n\n";
+  print_main_table(rows, config.inkex_);
+  print_stage_table(rows, config.stage_runs_);
+  print_slopes(rows, series);
+  print_targets(rows, series);
+  if (!notes.empty()) {
+    std::cout << "\nNotes\n";
+    for (const auto& n : notes) std::cout << "- " << n << "\n";
+  }
+  return 0;
+}

@@ -1,0 +1,17 @@
+#!/usr/bin/env python3
+"""A no-op inkex effect: parses the document and writes it back unchanged (issue 7's peer).
+
+Run as: PYTHONPATH=/usr/share/inkscape/extensions /usr/bin/python3 inkex_noop.py FILE > out.svg
+"""
+import inkex
+
+
+class NoOp(inkex.EffectExtension):
+    """Does nothing to the document; inkex still loads it and writes it to stdout."""
+
+    def effect(self):
+        pass
+
+
+if __name__ == "__main__":
+    NoOp().run()

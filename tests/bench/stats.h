@@ -1,0 +1,21 @@
+#pragma once
+/// Summary statistics of repeated timings, and the log-log slope of time against size.
+#include <optional>
+#include <vector>
+
+namespace vecsym::bench {
+
+struct Summary {
+  int count_ = 0;
+  double median_ = 0.0, min_ = 0.0, max_ = 0.0;
+};
+
+/// Median (mean of the middle two for an even count), min and max; count 0 for no values.
+Summary summarize(std::vector<double> values);
+
+/// Least-squares slope of log(y) against log(x) over the points with lo <= x <= hi and x, y > 0;
+/// empty when fewer than two distinct x remain.
+std::optional<double> log_log_slope(const std::vector<double>& x, const std::vector<double>& y, double lo,
+                                    double hi);
+
+}  // namespace vecsym::bench
