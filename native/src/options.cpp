@@ -40,6 +40,8 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"rigid-scale-tolerance", "|s-1| below which a match is rigid",
                &o.match_.rigid_scale_tolerance_});
   v(OptionInfo{"max-scale", "largest scale factor considered", &o.match_.max_scale_});
+  v(OptionInfo{"translation-angle", "largest normal rotation in degrees still read as a translation",
+               &o.match_.translation_angle_deg_});
   v(OptionInfo{"max-candidates", "signature candidates examined per sample", &o.match_.max_candidates_});
   // Symmetry clustering and verification.
   v(OptionInfo{"bandwidth-position", "mean-shift bandwidth for positions, fraction of scene size",
@@ -47,6 +49,12 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"bandwidth-angle", "mean-shift bandwidth for angles, degrees", &o.symmetry_.bandwidth_angle_});
   v(OptionInfo{"bandwidth-log-scale", "mean-shift bandwidth for log scale factors",
                &o.symmetry_.bandwidth_log_scale_});
+  v(OptionInfo{"symmetry-tolerance", "distance tolerance of patch growing, fraction of scene size",
+               &o.symmetry_.distance_tolerance_});
+  v(OptionInfo{"verify-tolerance", "distance of a mapped sample to the curve, fraction of scene size",
+               &o.symmetry_.verify_tolerance_});
+  v(OptionInfo{"min-displacement", "smallest displacement of a symmetry, fraction of scene size",
+               &o.symmetry_.min_displacement_});
   v(OptionInfo{"min-cluster-size", "fewest matches in a cluster", &o.symmetry_.min_cluster_size_});
   v(OptionInfo{"min-support-length", "least verified arc length, fraction of scene size",
                &o.symmetry_.min_support_length_});
@@ -71,6 +79,10 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"min-elements", "fewest elements in an arrangement", &o.arrangement_.min_elements_});
   v(OptionInfo{"scale-tolerance", "relative tolerance on scale steps", &o.arrangement_.scale_tolerance_});
   v(OptionInfo{"max-turn", "largest turn in degrees between steps of a path", &o.arrangement_.max_turn_deg_});
+  v(OptionInfo{"max-turn-change", "largest change of turn in degrees between consecutive steps",
+               &o.arrangement_.max_turn_change_deg_});
+  v(OptionInfo{"path-neighbours", "nearest centroids considered when connecting a path",
+               &o.arrangement_.neighbours_});
   v(OptionInfo{"linear-tolerance", "deviation / length under which a row is linear",
                &o.arrangement_.linear_tolerance_});
   v(OptionInfo{"circular-tolerance", "circle-fit residual / radius under which a ring is circular",
