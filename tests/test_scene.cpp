@@ -446,6 +446,16 @@ TEST_CASE("NaN and infinite coordinates are ignored and counted") {
   CHECK(scene.skipped_.bad_path_data_ >= 1);  // "nan" is not a number in path data
 }
 
+TEST_CASE("overflowing numbers: only their subpath is dropped, numbering stays the source's") {
+  const auto scene = scan_svg("<path d='M 0 0 L 1 1 Z l 1e999 0 l -1e999 1 M 2 2 L 3 3 M 1 1 L 2e400 0'/>");
+  CHECK(scene.skipped_.non_finite_ == 1);
+  CHECK(scene.skipped_.bad_path_data_ == 0);
+  REQUIRE(scene.curves_.size() == 2);
+  CHECK(scene.curves_[0].subpath_ == 0);
+  CHECK(scene.curves_[1].subpath_ == 2);
+  check_bbox(scene.bbox_, 0, 0, 3, 3);
+}
+
 TEST_CASE("-0 and tiny numbers are ordinary coordinates") {
   const auto scene = scan_svg("<path d='M -0 -0 L 1e-999 1 L 1 -0'/>");
   REQUIRE(scene.curves_.size() == 1);
@@ -775,4 +785,57 @@ TEST_CASE("openclipart: scan never crashes and finds plausible geometry") {
   CHECK(loaded >= 195);
   CHECK(with_curves >= 190);
   CHECK(total_curves > 200 * 20);
+}
+
+// ---------------------------------------------------------------- robustness
+
+TEST_CASE("mutated documents never crash load or scan") {
+  // A seed with every construct scan handles; bytes are flipped, deleted, duplicated and
+  // truncated with a fixed-seed generator, so a failure is reproducible.
+  const std::string seed = test::svg_document(
+      "<defs><symbol id='s' viewBox='0 0 10 10'><circle cx='5' cy='5' r='4'/></symbol>"
+      "<g id='g' transform='rotate(30 5 5)'><rect width='3' height='2' rx='1'/><use href='#s'/></g></defs>"
+      "<g transform='matrix(1 0 0 1 5 5) scale(2,1) skewX(10)'><path d='M0 0 a1 1 0 011 1 c1 2 3 4 5 6 s1 1 2 2 "
+      "q1 1 2 0 t2 0 h3 v-3 z m 5 5 l -.5.5e1'/><use xlink:href='#g' x='3' y='4' width='20' height='20'/>"
+      "<use href='#s' width='30' height='30'/><ellipse rx='3' ry='2'/><line x2='4' y2='4'/>"
+      "<polyline points='0,0 1,1 2,0'/><polygon points='0 0 4 0 4 4'/>"
+      "<svg x='1' y='1' width='50' height='20' viewBox='0 0 10 10' preserveAspectRatio='xMaxYMin slice'>"
+      "<rect width='10' height='10'/></svg></g><text>t</text><g style='display:none'><rect width='1' "
+      "height='1'/></g><switch><rect width='1' height='1'/></switch>");
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  auto next = [&state]() {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  static constexpr std::string_view kInteresting = "<>/='\"#-.e0123456789,() :;&MmLlAaZz";
+  int loaded = 0;
+  for (int iteration = 0; iteration < 3000; ++iteration) {
+    std::string doc = seed;
+    const int edits = 1 + static_cast<int>(next() % 8);
+    for (int e = 0; e < edits && !doc.empty(); ++e) {
+      const std::size_t at = next() % doc.size();
+      switch (next() % 4) {
+        case 0: doc[at] = kInteresting[next() % kInteresting.size()]; break;
+        case 1: doc.erase(at, 1 + next() % 8); break;
+        case 2: doc.insert(at, doc.substr(next() % doc.size(), 1 + next() % 40)); break;
+        case 3: doc[at] = static_cast<char>(next() & 0xFF); break;
+      }
+    }
+    if (next() % 10 == 0) doc.resize(next() % (doc.size() + 1));
+    auto document = load_document(doc);
+    if (!document) continue;
+    ++loaded;
+    const Scene scene = scan(*document);
+    for (const auto& curve : scene.curves_) {
+      REQUIRE(curve.node_ < scene.nodes_.size());
+      const auto box = curve.path_.boundsExact();
+      REQUIRE(box);
+      REQUIRE(std::isfinite(box->width()));
+      REQUIRE(std::isfinite(box->height()));
+    }
+    if (scene.bbox_) REQUIRE(std::isfinite(scene.size_));
+  }
+  CHECK(loaded > 300);  // the mutations must reach scan, not only the XML parser
 }
