@@ -53,6 +53,7 @@ class Matcher {
 
   std::vector<Match> run() {
     classify_samples();
+    measure_edges();
     build_indices();
     std::vector<Match> out;
     std::mt19937_64 rng(o_.seed_);
@@ -86,6 +87,32 @@ class Matcher {
   std::vector<Keyed> by_turn_;        ///< |turn| of corners
   std::vector<Keyed> by_slope_;       ///< |dκ/ds|/κ², similarity invariant, for scaling
   double kappa_ref_ = 1.0;
+  /// Corners: arc length to the previous and the next corner of the run (0 when there is none).
+  std::vector<std::pair<double, double>> edge_;
+
+  void measure_edges() {
+    edge_.assign(s_.size(), {0.0, 0.0});
+    for (const SampleRun& run : s_.runs_) {
+      std::vector<std::size_t> corners;
+      for (std::size_t i = run.begin_; i < run.end_; ++i)
+        if (corner_[i]) corners.push_back(i);
+      const std::size_t n = corners.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t c = corners[k];
+        auto gap = [&](std::size_t from, std::size_t to) {  // arc length from → to, forward
+          double d = s_.arclen_[to] - s_.arclen_[from];
+          return d <= 0 ? d + run.length_ : d;
+        };
+        if (run.closed_) {
+          edge_[c].first = gap(corners[(k + n - 1) % n], c);
+          edge_[c].second = gap(c, corners[(k + 1) % n]);
+        } else {
+          if (k > 0) edge_[c].first = s_.arclen_[c] - s_.arclen_[corners[k - 1]];
+          if (k + 1 < n) edge_[c].second = s_.arclen_[corners[k + 1]] - s_.arclen_[c];
+        }
+      }
+    }
+  }
 
   double keep_probability(std::size_t i) const {
     return std::min(1.0, std::abs(s_.curvature_[i]) * size_ / kappa_ref_);
@@ -171,7 +198,10 @@ class Matcher {
     if (corner_[i]) {
       const double t = std::abs(s_.turn_[i]);
       const double tol = eps_s * t;
-      for (std::uint32_t j : candidates(by_turn_, t, t - tol, t + tol)) try_pair(i, j, 1.0, out);
+      for (std::uint32_t j : candidates(by_turn_, t, t - tol, t + tol)) {
+        try_pair(i, j, 1.0, out);
+        if (o_.scaling_) try_corner_scaling(i, j, out);
+      }
       return;
     }
     const double k = std::abs(s_.curvature_[i]) * size_;
@@ -190,6 +220,23 @@ class Matcher {
           try_pair(i, j, scale, out);
       }
     }
+  }
+
+  /// Straight-line art has no curvature ratio: a scaled corner is recognised by the ratio of the
+  /// edges on both sides (arc length to the previous and next corner), which must agree.
+  void try_corner_scaling(std::uint32_t i, std::uint32_t j, std::vector<Match>& out) {
+    const Point ui = feature_[i], uj = feature_[j];
+    const double phi = std::atan2(uj[Geom::Y], uj[Geom::X]) - std::atan2(ui[Geom::Y], ui[Geom::X]);
+    const Point ti = -Geom::rot90(s_.normal(i)), tj = -Geom::rot90(s_.normal(j));
+    const bool forward = Geom::dot(ti * Geom::Rotate(phi), tj) >= 0;
+    const double next_i = edge_[i].second, prev_i = edge_[i].first;
+    const double next_j = forward ? edge_[j].second : edge_[j].first;
+    const double prev_j = forward ? edge_[j].first : edge_[j].second;
+    if (!(next_i > 0) || !(prev_i > 0) || !(next_j > 0) || !(prev_j > 0)) return;
+    const double s1 = next_j / next_i, s2 = prev_j / prev_i;
+    if (std::abs(s1 / s2 - 1) > o_.signature_tolerance_ * 0.5) return;
+    const double scale = std::sqrt(s1 * s2);
+    if (scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_) try_pair(i, j, scale, out);
   }
 
   /// Rigid (or similarity with `scale`) and mirrored hypotheses aligning the feature directions.

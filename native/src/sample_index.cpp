@@ -44,21 +44,38 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
   for (const auto& [d, j] : sorted) {
     const bool corner = ((s_.flags_[i] | s_.flags_[j]) & kCornerFlag) != 0;
     if (!corner && nlen > 0 && std::abs(Geom::dot(n / nlen, s_.normal(j))) < kCos30) continue;
-    Point f = s_.point(j);
-    double best = d;
+    // Foot of q on the curve through j: project on the chords to the neighbours, then refine on
+    // the Hermite interpolant (exact repeats then land within a tiny tolerance).
+    double offset = 0.0, best = d;
     for (long k : {-1L, 1L}) {
       const long nb = s_.neighbour(j, k);
       if (nb < 0) continue;
-      const Point g = closest_on_segment(s_.point(j), s_.point(std::size_t(nb)), q);
+      const Point a = s_.point(j), b = s_.point(std::size_t(nb));
+      const Point g = closest_on_segment(a, b, q);
       const double e = Geom::L2(g - q);
       if (e < best) {
         best = e;
-        f = g;
+        const double chord = Geom::L2(b - a);
+        offset = chord > 0 ? k * chord * Geom::L2(g - a) / chord : 0.0;
       }
     }
-    // Allow for the chord error of the polyline between samples (sagitta h²κ/8).
-    const double sagitta = std::min(0.25 * s_.spacing_, s_.spacing_ * s_.spacing_ * std::abs(s_.curvature_[j]) / 8);
-    if (best >= tol + sagitta) continue;
+    Point f = s_.point(j);
+    if (!s_.point_along(j, offset, f)) f = s_.point(j);
+    for (int it = 0; it < 2; ++it) {
+      Point g;
+      const double h = 1e-3 * s_.spacing_;
+      if (!s_.point_along(j, offset + h, g)) break;
+      const Point tangent = (g - f) / h;
+      const double len2 = Geom::dot(tangent, tangent);
+      if (len2 <= 0) break;
+      const double step = Geom::dot(q - f, tangent) / len2;
+      Point next;
+      if (!s_.point_along(j, offset + step, next)) break;
+      offset += step;
+      f = next;
+    }
+    best = Geom::L2(f - q);
+    if (best >= tol) continue;
     hit = j;
     foot = f;
     return true;

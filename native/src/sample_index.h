@@ -17,10 +17,10 @@ class SampleIndex {
  public:
   explicit SampleIndex(const Samples& samples);
 
-  /// Does `t` map sample i onto the art? True when the polyline through a sample and its
-  /// neighbours passes within `tol` of t(p_i) and that sample's tangent line agrees with the
-  /// mapped one (within 30°; corners exempt). `hit` is that sample (nearest first, ties by
-  /// index) and `foot` the closest point to t(p_i) on that polyline.
+  /// Does `t` map sample i onto the art? True when the curve through a nearby sample (its
+  /// Hermite interpolant, Samples::point_along) passes within `tol` of t(p_i) and that sample's
+  /// tangent line agrees with the mapped one (within 30°; corners exempt). `hit` is that sample
+  /// (nearest first, ties by index) and `foot` the closest point to t(p_i) on the curve.
   bool maps_onto(std::size_t i, const Affine& t, double tol, std::uint32_t& hit, Point& foot) const;
 
  private:

@@ -148,7 +148,7 @@ class Detector {
   const std::vector<Match>& matches_;
   const SymmetryOptions& o_;
   SampleIndex index_;
-  double size_ = 1.0, eps_ = 0.01, tight_ = 0.003;
+  double size_ = 1.0, eps_ = 0.01, tight_ = 0.001;
   Point ref_;
   std::vector<double> node_length_;  ///< sampled arc length per scene node
   std::vector<std::uint32_t> mark_;  ///< generation marks for "visited"

@@ -39,10 +39,10 @@ struct SymmetryOptions {
   /// d_ε of the verification (patch growing): a mapped sample must land this close to a sample
   /// of the art, as a fraction of scene size (paper §4.3: 1/100).
   double distance_tolerance_ = 0.01;
-  /// Final verification tolerance, a fraction of scene size (default 0.003): after the transform
-  /// is refitted to its patches, mapped samples must land this close to the art (beyond the
-  /// chord error between samples). Exact repeats do; look-alikes within d_ε do not.
-  double verify_tolerance_ = 0.003;
+  /// Final verification tolerance, a fraction of scene size (default 0.001): after the transform
+  /// is refitted to its patches, mapped samples must land this close to the curves of the art.
+  /// Exact repeats do; look-alikes within d_ε (a nearly symmetric leaf) do not.
+  double verify_tolerance_ = 0.001;
   /// Mean-shift bandwidths. Positions as fractions of scene size, angles in degrees.
   double bandwidth_position_ = 0.02;
   double bandwidth_angle_ = 3.0;
@@ -52,9 +52,9 @@ struct SymmetryOptions {
   /// Verified patches must cover at least this much arc length, as a fraction of scene size
   /// (default 0.05).
   double min_support_length_ = 0.05;
-  /// Score below which a candidate is rejected (default 0.7): the mean covered fraction of the
+  /// Score below which a candidate is rejected (default 0.9): the mean covered fraction of the
   /// arc length of the source nodes on both sides of the patches.
-  double min_score_ = 0.7;
+  double min_score_ = 0.9;
   /// Candidates that move their patch by less than this on average (fraction of scene size,
   /// default 0.03) are the identity within tolerance and are dropped.
   double min_displacement_ = 0.03;
