@@ -248,7 +248,8 @@ namespace {
 /// Scene `index` of the evaluation set: a 2×2 grid of cells; three hold a group of one motif
 /// (mirrored pair, full ring, row, or scaled copy) in a random pose, one holds a lone
 /// self-symmetric motif; unique distractor shapes are scattered around.
-std::pair<std::vector<Geom::PathVector>, std::vector<TruthSymmetry>> evaluation_scene(int index) {
+std::pair<std::vector<Geom::PathVector>, std::vector<TruthSymmetry>> evaluation_scene(int index,
+                                                                                     std::string* names_used = nullptr) {
   Rng rng(1000 + index);
   std::vector<std::string> names = {"leaf", "hook", "drop", "paisley", "wave", "fern", "bolt"};
   std::vector<Geom::PathVector> shapes;
@@ -270,7 +271,8 @@ std::pair<std::vector<Geom::PathVector>, std::vector<TruthSymmetry>> evaluation_
     }
     const std::size_t pick = std::size_t(rng.integer(0, int(names.size()) - 1));
     const std::string name = names[pick];
-    names.erase(names.begin() + long(pick));  // one motif per group: no symmetries across groups
+    names.erase(names.begin() + long(pick));
+    if (names_used) *names_used += name + ":" + std::to_string((index + c) % 4) + " ";  // one motif per group: no symmetries across groups
     const int group = (index + c) % 4;
     const double spin = rng.uniform(-kPi, kPi);
     if (group == 0) {  // mirrored pair
@@ -320,7 +322,8 @@ TEST_CASE("recall and precision on generated scenes (issue 2)", "[symmetry][eval
   vecsym::testing::SymmetryScore total;
   const int scenes = 40;
   for (int index = 0; index < scenes; ++index) {
-    auto [shapes, truth] = evaluation_scene(index);
+    std::string names;
+    auto [shapes, truth] = evaluation_scene(index, &names);
     const Detection d = run(shapes);
     GeneratedScene g;
     g.symmetries_ = truth;
@@ -329,7 +332,10 @@ TEST_CASE("recall and precision on generated scenes (issue 2)", "[symmetry][eval
       if (score.recalled_[k] != score.truth_[k] || score.correct_[k] != score.detected_[k]) {
         std::string expected;
         for (const TruthSymmetry& t : truth) expected += std::string(" ") + to_string(t.type_);
-        WARN("scene " << index << " expected" << expected << "\nfound:\n" << describe(d));
+        int counts[4] = {0, 0, 0, 0};
+        for (const Match& m : d.matches_) ++counts[int(m.type_)];
+        WARN("scene " << index << " expected" << expected << " (" << names << ") matches " << counts[0] << " "
+                      << counts[1] << " " << counts[2] << " " << counts[3] << "\nfound:\n" << describe(d));
         break;
       }
     total.add(score);

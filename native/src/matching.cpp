@@ -303,7 +303,15 @@ class Matcher {
         prev = nb;
       }
     }
-    return present >= half_;
+    return present >= needed(i);
+  }
+
+  /// Neighbours the Eq. 2 test needs: N_nb/2, or all but one sample of a shorter open run (a
+  /// short stroke still matches; verification guards the result).
+  int needed(std::size_t i) const {
+    const SampleRun& run = s_.runs_[s_.run_[i]];
+    if (run.closed_) return half_;
+    return std::max(2, std::min(half_, int(run.size()) - 1));
   }
 
   /// Eq. 2 on the raw samples (rigid) or on q's curve resampled at d_s·s (scaling).
@@ -318,7 +326,7 @@ class Matcher {
         ++tested;
         if (Geom::L2(apply(h, i, j, s_.point(a)) - s_.point(b)) >= tol) return false;
       }
-      return tested >= half_;
+      return tested >= needed(i);
     }
     std::array<double, 64> off{};
     std::array<long, 64> idx{};
@@ -331,7 +339,7 @@ class Matcher {
       ++tested;
       if (Geom::L2(apply(h, i, j, s_.point(a)) - q) >= tol) return false;
     }
-    return tested >= half_;
+    return tested >= needed(i);
   }
 
   /// Least-squares transform of the neighbourhood with the best sub-sample phase on q's curve:
@@ -359,7 +367,7 @@ class Matcher {
         f.push_back(from[k]);
         to.push_back(q);
       }
-      if (int(f.size()) < half_ + 1) return false;
+      if (int(f.size()) < needed(i) + 1) return false;
       fit = fit_similarity(f, to, h.mirrored_, with_scale);
       return fit.ok_;
     };

@@ -56,8 +56,8 @@ struct SymmetryOptions {
   /// arc length of the source nodes on both sides of the patches.
   double min_score_ = 0.9;
   /// Candidates that move their patch by less than this on average (fraction of scene size,
-  /// default 0.03) are the identity within tolerance and are dropped.
-  double min_displacement_ = 0.03;
+  /// default 0.01) are the identity within tolerance and are dropped.
+  double min_displacement_ = 0.01;
   /// Rotation order search: largest n tried (default 24) and angle tolerance in degrees.
   int max_order_ = 24;
   double order_tolerance_deg_ = 2.0;
