@@ -55,12 +55,11 @@ void chains_in_space(const std::vector<Item>& items, const std::vector<Cluster>&
 
 /// All chains of an item set: from both spaces, longest first; a chain sharing two or more items
 /// with one already taken is the same arrangement seen again (or a piece of it) and is dropped.
-std::vector<Chain> find_chains(const std::vector<Item>& items, const ArrangementOptions& options,
-                               double scene_size) {
+std::vector<Chain> find_chains(const std::vector<Item>& items, const ArrangementOptions& options) {
   if (int(items.size()) < options.min_elements_) return {};
   const auto pairs = candidate_pairs(items, options.neighbours_);
   std::vector<Chain> candidates;
-  chains_in_space(items, distance_clusters(pairs, options, scene_size), options, candidates);
+  chains_in_space(items, distance_clusters(pairs, options), options, candidates);
   if (options.scaling_) chains_in_space(items, ratio_clusters(items, pairs, options), options, candidates);
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), 0);
@@ -183,13 +182,13 @@ std::vector<Arrangement> find_arrangements(const Elements& elements, const Arran
   for (const ElementClass& element_class : elements.classes_) {
     if (options.mirrored_) {
       const auto phantoms = mirrored_phantoms(elements, element_class, options, options.neighbours_);
-      for (const Chain& chain : find_chains(phantoms, options, scene_size))
+      for (const Chain& chain : find_chains(phantoms, options))
         if (pairs_straddle_path(phantoms, chain, elements)) take(phantoms, chain);
     }
     std::vector<Item> singles;
     for (std::size_t e : element_class.elements_)
       if (!consumed[e]) singles.push_back({elements.elements_[e].centroid_, elements.elements_[e].length_, {e}});
-    for (const Chain& chain : find_chains(singles, options, scene_size)) take(singles, chain);
+    for (const Chain& chain : find_chains(singles, options)) take(singles, chain);
   }
   for (std::size_t k = 0; k < found.size(); ++k) found[k].id_ = "a" + std::to_string(k + 1);
   const std::size_t next_id = found.size();

@@ -49,23 +49,33 @@ void trim_ends(const std::vector<Item>& items, Chain& chain, double max_change) 
 }
 
 /// An open chain whose ends are a pair of the cluster closes into a ring when the closing turns
-/// are as smooth as the rest.
+/// are as smooth as the rest. A stray caught at one end (it continued more smoothly than the
+/// ring itself) is dropped when that lets the ring close.
 void close_ring(const std::vector<Item>& items, Chain& chain, const std::vector<std::uint64_t>& edge_keys,
                 double max_turn, double max_change) {
-  auto& c = chain.items_;
-  if (chain.closed_ || c.size() < 3) return;
-  const std::uint64_t key = (std::uint64_t(std::min(c.front(), c.back())) << 32) | std::max(c.front(), c.back());
-  if (!std::binary_search(edge_keys.begin(), edge_keys.end(), key)) return;
-  const std::size_t n = c.size();
-  const double at_last = turn_at(items, c, n - 1), at_first = turn_at(items, c, 0);
-  if (std::abs(at_last) > max_turn || std::abs(at_first) > max_turn) return;
-  if (n > 3 && (std::abs(at_last - turn_at(items, c, n - 2)) > max_change ||
-                std::abs(at_first - turn_at(items, c, 1)) > max_change))
+  if (chain.closed_ || chain.items_.size() < 3) return;
+  auto closes = [&](const std::vector<std::uint32_t>& c) {
+    if (c.size() < 3) return false;
+    const std::uint64_t key =
+        (std::uint64_t(std::min(c.front(), c.back())) << 32) | std::max(c.front(), c.back());
+    if (!std::binary_search(edge_keys.begin(), edge_keys.end(), key)) return false;
+    const std::size_t n = c.size();
+    const double at_last = turn_at(items, c, n - 1), at_first = turn_at(items, c, 0);
+    if (std::abs(at_last) > max_turn || std::abs(at_first) > max_turn) return false;
+    return n == 3 || (std::abs(at_last - turn_at(items, c, n - 2)) <= max_change &&
+                      std::abs(at_first - turn_at(items, c, 1)) <= max_change);
+  };
+  const auto& whole = chain.items_;
+  for (auto [front, back] : {std::pair{0, 0}, {0, 1}, {1, 0}}) {
+    std::vector<std::uint32_t> c(whole.begin() + front, whole.end() - back);
+    if (!closes(c)) continue;
+    // Cycles start at their smallest item, towards the smaller neighbour.
+    std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+    if (c.back() < c[1]) std::reverse(c.begin() + 1, c.end());
+    chain.items_ = std::move(c);
+    chain.closed_ = true;
     return;
-  chain.closed_ = true;
-  // Cycles start at their smallest item, towards the smaller neighbour.
-  std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
-  if (c.size() > 2 && c.back() < c[1]) std::reverse(c.begin() + 1, c.end());
+  }
 }
 
 /// Degree ≤ 2 adjacency; `through_[a]` once a's continuation is fixed.

@@ -50,15 +50,14 @@ struct Chain {
 /// neighbours, and farther pairs are chains of it (§4.4 redundancy) that would be removed anyway.
 std::vector<Pair> candidate_pairs(const std::vector<Item>& items, int neighbours);
 
-/// §4.4: cluster pair distances with 1-D mean-shift. The window half-width at distance d is
-/// min(distance_tolerance_ · d, cluster_window_ · scene_size): the paper's window of 1/10 of
-/// the scene is the upper bound, the relative part keeps d_1 apart from the chord clusters
-/// d_2 < 2 d_1. Clusters are sorted by mode.
-std::vector<Cluster> distance_clusters(const std::vector<Pair>& pairs,
-                                       const ArrangementOptions& options, double scene_size);
+/// §4.4: cluster pair distances with 1-D mean-shift in log-distance. The window is relative,
+/// cluster_window_ (the paper's 1/10) of the distance rather than of the scene: an absolute
+/// window merges the base spacing d_1 with the chord clusters d_2 < 2 d_1 whenever the spacing is
+/// below a tenth of the scene. A cluster holds the pairs within distance_tolerance_ of its mode
+/// (a pair may be in two neighbouring clusters). Sorted by mode.
+std::vector<Cluster> distance_clusters(const std::vector<Pair>& pairs, const ArrangementOptions& options);
 
-/// §4.6 case 2: cluster d / w with two points per pair (d / size(a) and d / size(b)), window
-/// half-width distance_tolerance_ relative. Clusters are sorted by mode.
+/// §4.6 case 2: the same in d / w, with two points per pair (d / size(a) and d / size(b)).
 std::vector<Cluster> ratio_clusters(const std::vector<Item>& items, const std::vector<Pair>& pairs,
                                     const ArrangementOptions& options);
 

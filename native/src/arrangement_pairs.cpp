@@ -8,7 +8,7 @@
 #include <boost/geometry/index/rtree.hpp>
 
 #include "arrangement_detail.h"
-#include "mean_shift_1d.h"
+#include "mean_shift.h"
 
 namespace vecsym::arrangement_detail {
 namespace {
@@ -21,18 +21,29 @@ using Value = std::pair<BPoint, std::uint32_t>;
 /// Log-space window of a relative tolerance: |log x − log m| ≤ log(1 + tol).
 double log_window(double relative) { return std::log1p(std::max(relative, 1e-6)); }
 
-/// Edges of `pairs` whose value(s) lie in each mode's window, given log-values per direction.
-std::vector<Cluster> collect(const std::vector<Mode1d>& modes, const std::vector<Pair>& pairs,
+/// Modes of 1-D log-values under mean-shift with log-space bandwidth log(1 + window), ascending.
+std::vector<double> modes_1d(const std::vector<double>& values, double window) {
+  MeanShiftOptions ms;
+  ms.bandwidth_ = {log_window(window)};
+  std::vector<double> modes;
+  for (const MeanShiftMode& m : mean_shift(values, 1, {}, ms)) modes.push_back(m.center_[0]);
+  std::sort(modes.begin(), modes.end());
+  return modes;
+}
+
+/// Per mode, the edges of `pairs` whose log-value read forward or backward lies within
+/// log(1 + distance_tolerance_) of it.
+std::vector<Cluster> collect(const std::vector<double>& modes, const std::vector<Pair>& pairs,
                              const std::vector<double>& forward, const std::vector<double>& backward,
-                             const std::function<double(double)>& half_width) {
+                             double tolerance) {
+  const double h = log_window(tolerance);
   std::vector<Cluster> clusters;
-  for (const Mode1d& mode : modes) {
+  for (double mode : modes) {
     Cluster c;
-    c.mode_ = std::exp(mode.value_);
-    const double h = half_width(mode.value_);
+    c.mode_ = std::exp(mode);
     for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const bool f = std::abs(forward[k] - mode.value_) <= h;
-      const bool b = std::abs(backward[k] - mode.value_) <= h;
+      const bool f = std::abs(forward[k] - mode) <= h;
+      const bool b = std::abs(backward[k] - mode) <= h;
       if (f || b) c.edges_.push_back({pairs[k].a_, pairs[k].b_, f, b});
     }
     if (!c.edges_.empty()) clusters.push_back(std::move(c));
@@ -70,32 +81,25 @@ std::vector<Pair> candidate_pairs(const std::vector<Item>& items, int neighbours
   return pairs;
 }
 
-std::vector<Cluster> distance_clusters(const std::vector<Pair>& pairs,
-                                       const ArrangementOptions& options, double scene_size) {
+std::vector<Cluster> distance_clusters(const std::vector<Pair>& pairs, const ArrangementOptions& options) {
   std::vector<double> logs;
   logs.reserve(pairs.size());
   for (const Pair& p : pairs) logs.push_back(std::log(p.distance_));
-  const double window = options.cluster_window_ * scene_size;
-  auto half_width = [&](double log_d) {
-    const double d = std::exp(log_d);
-    return log_window(std::min(options.distance_tolerance_, window / d));
-  };
-  return collect(mean_shift_1d(logs, half_width), pairs, logs, logs, half_width);
+  return collect(modes_1d(logs, options.cluster_window_), pairs, logs, logs, options.distance_tolerance_);
 }
 
 std::vector<Cluster> ratio_clusters(const std::vector<Item>& items, const std::vector<Pair>& pairs,
                                     const ArrangementOptions& options) {
-  std::vector<double> forward, backward, all;
+  std::vector<double> forward, backward;
   for (const Pair& p : pairs) {
     const double wa = std::max(items[p.a_].size_, 1e-300), wb = std::max(items[p.b_].size_, 1e-300);
     forward.push_back(std::log(p.distance_ / wa));
     backward.push_back(std::log(p.distance_ / wb));
   }
-  all = forward;
+  std::vector<double> all = forward;
   all.insert(all.end(), backward.begin(), backward.end());  // two points per pair (§4.6)
-  const double h = log_window(options.distance_tolerance_);
-  auto half_width = [h](double) { return h; };
-  return collect(mean_shift_1d(all, half_width), pairs, forward, backward, half_width);
+  return collect(modes_1d(all, options.cluster_window_), pairs, forward, backward,
+                 options.distance_tolerance_);
 }
 
 std::vector<Edge> remove_redundant(const std::vector<Edge>& edges, const std::vector<int>& chain_of) {

@@ -35,11 +35,11 @@ struct Arrangement {
 };
 
 struct ArrangementOptions {
-  /// Mean-shift window in the distance dimension as a fraction of scene size (paper §5: ~1/10).
-  /// It bounds the window; the window at distance d is min(distance_tolerance_·d, this·scene).
+  /// Mean-shift window in the distance (and d/w) dimension (paper §5: ~1/10). Relative: a fraction
+  /// of the distance, not of the scene, so that the base spacing and its chords (d_2 < 2 d_1)
+  /// stay apart at any spacing.
   double cluster_window_ = 0.1;
-  /// Relative half-width of the distance (and d/w) window of mean-shift and of a cluster
-  /// (default 0.1).
+  /// Relative tolerance on distance (and d/w) when assigning pairs to a cluster (default 0.1).
   double distance_tolerance_ = 0.1;
   /// Fewest elements in an arrangement (default 3).
   int min_elements_ = 3;
@@ -66,7 +66,9 @@ struct ArrangementOptions {
   bool scaling_ = true;       ///< §4.6
 };
 
-/// Arrangements of elements along paths (paper §4.4–4.7).
+/// Arrangements of elements along paths (paper §4.4–4.7). Every tolerance is relative to the
+/// spacing or size it applies to, so `scene_size` does not change the result (it is taken for
+/// the uniform stage signature).
 std::vector<Arrangement> find_arrangements(const Elements& elements,
                                            const ArrangementOptions& options = {},
                                            double scene_size = 1.0);
