@@ -6,12 +6,14 @@
 namespace vecsym {
 
 std::string serialize_document(const pugi::xml_document& xml) {
+  // pugixml keeps no text between top-level nodes (declaration, doctype, comments, root), so
+  // each goes on its own line, as editors write them.
   std::ostringstream out;
-  xml.save(out, "", pugi::format_raw | pugi::format_no_declaration, pugi::encoding_utf8);
-  std::string bytes = out.str();
-  // pugixml keeps no text outside the root element; end the file with a newline as editors do.
-  if (bytes.empty() || bytes.back() != '\n') bytes += '\n';
-  return bytes;
+  for (pugi::xml_node node : xml.children()) {
+    node.print(out, "", pugi::format_raw | pugi::format_no_declaration, pugi::encoding_utf8);
+    out << '\n';
+  }
+  return out.str();
 }
 
 }  // namespace vecsym
