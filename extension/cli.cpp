@@ -92,6 +92,7 @@ int run_cli(int argc, char** argv) {
                "(Yeh & Mech, Eurographics 2009)",
                "vecsym");
   app.allow_extras();
+  app.get_formatter()->column_width(42);  // the longest option names stay on one line with their help
   app.set_version_flag("--version", version_string());
   app.footer("Input: the SVG file given last; missing or '-' reads standard input.\n"
              "Inkscape conventions: --name=value in any order, unknown options are ignored, "

@@ -1,0 +1,248 @@
+// The executable's command line (extension/cli.h), run as a process the way Inkscape and shell
+// users run it: conventions, stdin, options, and the error contract (one stderr line, nothing
+// on stdout, exit 2).
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "colour.h"
+#include "vecsym/options.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+fs::path scratch() {
+  static fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("vecsym_test_cli_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path write_file(const std::string& name, const std::string& bytes) {
+  fs::path p = scratch() / name;
+  std::ofstream(p, std::ios::binary) << bytes;
+  return p;
+}
+
+/// Run the executable with `args` (shell words, already quoted as needed), stdin from `stdin_path`.
+Run run(const std::string& args, const std::string& stdin_path = "/dev/null") {
+  fs::path out = scratch() / "out", err = scratch() / "err";
+  std::string cmd = std::string("'") + VECSYM_EXE + "' " + args + " < '" + stdin_path + "' > '" +
+                    out.string() + "' 2> '" + err.string() + "'";
+  int status = std::system(cmd.c_str());
+  Run r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_file(out);
+  r.err = read_file(err);
+  return r;
+}
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+/// Two triangles, `small` and `big`; scene_size tells which took part.
+const std::string kTwo =
+    "<svg xmlns=\"http://www.w3.org/2000/svg\">\n"
+    "  <path id=\"small\" d=\"M 0 0 L 3 0 L 3 4 Z\"/>\n"
+    "  <path id=\"big\" d=\"M 100 100 L 130 100 L 130 140 Z\"/>\n"
+    "</svg>\n";
+
+double scene_size(const std::string& json) { return nlohmann::json::parse(json)["document"]["scene_size"]; }
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+void require_error(const Run& r, const std::string& prefix) {
+  INFO("stderr: " << r.err);
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK(lines(r.err) == 1);
+  CHECK(r.err.rfind(prefix, 0) == 0);
+}
+
+}  // namespace
+
+TEST_CASE("--version and --help") {
+  Run v = run("--version");
+  CHECK(v.code == 0);
+  CHECK(v.out == "vecsym 0.1.0\n");
+  CHECK(v.err.empty());
+  Run top = run("--help"), detect = run("detect --help");
+  CHECK(top.code == 0);
+  CHECK(detect.code == 0);
+  vecsym::DetectOptions options;
+  vecsym::for_each_option(options, [&](const vecsym::OptionInfo& info) {
+    std::string name = std::string("--") + info.name_ + " ";
+    for (const std::string* help : {&top.out, &detect.out}) {
+      auto at = help->find(name);
+      INFO(name);
+      REQUIRE(at != std::string::npos);
+      std::string line = help->substr(at, help->find('\n', at) - at);
+      CHECK(line.find("(default: ") != std::string::npos);
+    }
+  });
+  for (const char* own : {"--format", "--report", "--timing", "--verbose", "--id", "--overlay", "--symmetry-colour"})
+    CHECK(detect.out.find(own) != std::string::npos);
+  CHECK(top.out.find("clear") != std::string::npos);
+}
+
+TEST_CASE("unknown options are ignored, in any order, and the temp file need not end in .svg") {
+  fs::path in = write_file("ink_ext_XXXXXX.svgQ63TZ3", kTwo);
+  Run r = run("--tab=detect --foo=bar detect --unknown=1 --format=json --another " + q(in));
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK(r.err.empty());
+  CHECK(scene_size(r.out) == Approx(std::hypot(130.0, 140.0)));
+}
+
+TEST_CASE("the hidden --command parameter selects the command; a positional one wins") {
+  fs::path in = write_file("two.svg", kTwo);
+  Run r = run("--command=detect --format=json " + q(in));
+  CHECK(r.code == 0);
+  CHECK(nlohmann::json::parse(r.out)["format"] == "vecsym-report");
+  Run c = run("--command=clear " + q(in));
+  CHECK(c.code == 0);
+  CHECK(c.out == kTwo);  // nothing to clear: byte for byte
+  Run p = run("detect --command=clear --format=json " + q(in));
+  CHECK(nlohmann::json::parse(p.out)["format"] == "vecsym-report");
+  require_error(run("--command=frobnicate " + q(in)), "vecsym: unknown command");
+  require_error(run(q(in)), "vecsym: no command given");
+}
+
+TEST_CASE("--id repeats and restricts the analysis") {
+  fs::path in = write_file("two.svg", kTwo);
+  CHECK(scene_size(run("detect --format=json --id=small " + q(in)).out) == Approx(5.0));
+  CHECK(scene_size(run("detect --format=json --id=small --id=big " + q(in)).out) == Approx(std::hypot(130.0, 140.0)));
+  CHECK(scene_size(run("detect --format=json --id big " + q(in)).out) == Approx(50.0));
+}
+
+TEST_CASE("--arg-file reads one argument per line") {
+  fs::path in = write_file("two.svg", kTwo);
+  fs::path args = write_file("args.txt", "--command=detect\n--format=json\r\n\n--id=small\n--ignored=yes\n");
+  Run r = run("--arg-file=" + q(args) + " " + q(in));
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK(scene_size(r.out) == Approx(5.0));
+  require_error(run("--arg-file=" + q(scratch() / "missing.txt") + " " + q(in)), "vecsym: cannot read argument file");
+}
+
+TEST_CASE("stdin: no path, or '-'") {
+  fs::path in = write_file("two.svg", kTwo);
+  Run file = run("detect --format=json " + q(in));
+  Run none = run("detect --format=json", in.string());
+  Run dash = run("detect --format=json -", in.string());
+  CHECK(none.code == 0);
+  CHECK(none.out == file.out);
+  CHECK(dash.out == file.out);
+}
+
+TEST_CASE("colours: decimal RGBA (signed or unsigned) or #rrggbbaa") {
+  using vecsym::parse_colour;
+  CHECK(parse_colour("4278190335") == 0xff0000ffu);
+  CHECK(parse_colour("-16776961") == 0xff0000ffu);
+  CHECK(parse_colour("#11223344") == 0x11223344u);
+  CHECK(parse_colour("#112233") == 0x112233ffu);
+  CHECK_FALSE(parse_colour("#1122"));
+  CHECK_FALSE(parse_colour("red"));
+  CHECK_FALSE(parse_colour("4294967296"));
+  CHECK_FALSE(parse_colour(""));
+  CHECK(vecsym::css_colour(0x11223344u) == "#112233");
+  fs::path in = write_file("two.svg", kTwo);
+  CHECK(run("detect --symmetry-colour=4278190335 " + q(in)).code == 0);
+  CHECK(run("detect --symmetry-colour=#11223344 " + q(in)).code == 0);
+  require_error(run("detect --symmetry-colour=red " + q(in)), "vecsym: bad argument");
+}
+
+TEST_CASE("booleans as Inkscape passes them") {
+  fs::path in = write_file("two.svg", kTwo);
+  CHECK(run("detect --overlay=false --group-elements=true --timing " + q(in)).code == 0);
+  CHECK(run("detect --overlay=true " + q(in)).code == 0);
+  require_error(run("detect --overlay=maybe " + q(in)), "vecsym: bad argument");
+  require_error(run("detect --sample-spacing=abc " + q(in)), "vecsym: bad argument");
+  Run timing = run("detect --format=json --timing=true " + q(in));
+  CHECK(nlohmann::json::parse(timing.out).contains("timing_ms"));
+  CHECK_FALSE(nlohmann::json::parse(run("detect --format=json " + q(in)).out).contains("timing_ms"));
+}
+
+TEST_CASE("bad input: one line on stderr, nothing on stdout, exit 2") {
+  Run broken = run("detect " + q(write_file("broken.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\">\n<path d=\"M 0 0\"\n")));
+  require_error(broken, "vecsym: cannot read document: ");
+  CHECK(broken.err.find("(line ") != std::string::npos);
+  CHECK(broken.err.find(", column ") != std::string::npos);
+  require_error(run("detect " + q(write_file("html.svg", "<html><body/></html>"))), "vecsym: cannot read document: ");
+  require_error(run("detect " + q(write_file("empty.svg", ""))), "vecsym: cannot read document: ");
+  require_error(run("clear " + q(write_file("empty.svg", ""))), "vecsym: cannot read document: ");
+  require_error(run("detect --format=json", write_file("garbage", "\x01\x02 not xml").string()),
+                "vecsym: cannot read document: ");
+  require_error(run("detect " + q(scratch() / "does-not-exist.svg")), "vecsym: cannot read input: ");
+  require_error(run("detect --format=xml " + q(write_file("two.svg", kTwo))), "vecsym: bad argument");
+}
+
+TEST_CASE("no geometry: the document unchanged, a valid empty report") {
+  std::string text = "<?xml version=\"1.0\"?>\n<!-- nothing to see -->\n<svg xmlns=\"http://www.w3.org/2000/svg\">\n  <text x=\"1\" y=\"2\">only words</text>\n</svg>";
+  fs::path in = write_file("text.svg", text);
+  Run svg = run("detect " + q(in));
+  CHECK(svg.code == 0);
+  CHECK(svg.err.empty());
+  CHECK(svg.out == text);
+  Run json = run("detect --format=json " + q(in));
+  auto report = nlohmann::json::parse(json.out);
+  CHECK(report["elements"].empty());
+  CHECK(report["symmetries"].empty());
+  CHECK(report["arrangements"].empty());
+}
+
+TEST_CASE("--report writes the JSON as well; failing to write it is an error with empty stdout") {
+  fs::path in = write_file("two.svg", kTwo);
+  fs::path report = scratch() / "report.json";
+  Run r = run("detect --report=" + q(report) + " " + q(in));
+  CHECK(r.code == 0);
+  CHECK(r.err.empty());
+  CHECK(read_file(report) == run("detect --format=json " + q(in)).out);
+  require_error(run("detect --report=" + q(scratch() / "no" / "such" / "dir.json") + " " + q(in)),
+                "vecsym: cannot write report: ");
+}
+
+TEST_CASE("--verbose prints one summary line; without it stderr stays empty") {
+  fs::path in = write_file("two.svg", kTwo);
+  Run quiet = run("detect " + q(in));
+  CHECK(quiet.err.empty());
+  Run verbose = run("detect --verbose=true " + q(in));
+  CHECK(verbose.code == 0);
+  CHECK(lines(verbose.err) == 1);
+  CHECK(verbose.err.rfind("vecsym: ", 0) == 0);
+  CHECK(verbose.out == quiet.out);
+}
+
+TEST_CASE("the argument list Inkscape 1.2.2 passes for org.vecsym.detect") {
+  // Captured from a real run (tests/e2e/inkscape_detect.sh installs the same .inx).
+  fs::path in = write_file("ink_ext_XXXXXX.svgAB12CD", kTwo);
+  Run r = run("--id=small --command=detect --tab=detect --symmetries=true --reflection=true --rotation=true "
+              "--translation=true --scaling=true --corners=true --arrangements=true --mirrored=true "
+              "--scaled=true --merge-paths=true --sample-spacing=0.01 --distance-tolerance=0.01 "
+              "--signature-tolerance=0.1 --neighbourhood=10 --element-tolerance=0.01 --cluster-window=0.1 "
+              "--min-elements=3 --group-elements=true --group-arrangements=true --overlay=true "
+              "--symmetry-colour=3760294655 " + q(in));
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK(r.err.empty());
+  CHECK(r.out.rfind("<svg", 0) == 0);
+}
