@@ -1,9 +1,4 @@
-// Placeholder entry point until the command line lands (branch ext replaces this file).
-#include <cstdio>
+// The executable `vecsym` (cli.h does the work).
+#include "cli.h"
 
-#include "version.h"
-
-int main() {
-  std::puts(vecsym::version_string());
-  return 0;
-}
+int main(int argc, char** argv) { return vecsym::run_cli(argc, argv); }
