@@ -245,3 +245,88 @@ TEST_CASE("edit: a second edit starts from the state the first left") {
     CHECK(Geom::distance(Point(1, 1) * g.frames_[k] * total, Point(1, 1) * g.frames_[k]) < 0.1);
   }
 }
+
+// --- on a tagged document (extension/edit_document.h) ---
+
+#include <pugixml.hpp>
+
+#include "edit_document.h"
+#include "svg_write.h"
+#include "vecsym/document.h"
+
+namespace {
+
+std::string edit_svg(const std::string& svg, const std::vector<std::string>& ids, EditOptions o) {
+  auto doc = load_document(svg);
+  REQUIRE(doc);
+  Document d = *doc;
+  EditDocumentOptions options;
+  options.edit_ = o;
+  auto edited = edit_document(d.xml_mutable(), ids, options);
+  REQUIRE(edited);
+  CHECK(*edited == 1);
+  return serialize_document(d.xml());
+}
+
+}  // namespace
+
+TEST_CASE("edit document: spacing rewrites transforms, not path data, and a second edit continues") {
+  GeneratedArrangement g = generate_arrangement(s_curve(Point(100, 400), 800, 120, 0.2), Layout{});
+  for (bool in_place : {false, true}) {
+    const std::string before = tagged_svg(g, in_place);
+    EditOptions o;
+    o.spacing_ = 1.5;
+    // The selected artwork node p3 is the anchor.
+    const std::string after = edit_svg(before, {"p3"}, o);
+    auto c = node_centroids(after);
+    REQUIRE(c.size() == 7);
+    CHECK(Geom::distance(c["p3"], g.arrangement_.elements_[2].centroid_) < 0.01);
+    for (int k = 0; k + 1 < 7; ++k) {
+      const double a = foot(g.curve_, c["p" + std::to_string(k + 1)]);
+      const double b = foot(g.curve_, c["p" + std::to_string(k + 2)]);
+      if (a > 0 && b < g.curve_.length()) CHECK(b - a == Approx(1.5 * 70).epsilon(0.005));
+    }
+    // Path data untouched.
+    auto doc = load_document(after);
+    REQUIRE(doc);
+    auto before_doc = load_document(before);
+    for (int k = 1; k <= 7; ++k) {
+      const std::string xp = "//*[@id='p" + std::to_string(k) + "']";
+      CHECK(std::string(doc->xml().select_node(xp.c_str()).node().attribute("d").value()) ==
+            before_doc->xml().select_node(xp.c_str()).node().attribute("d").value());
+    }
+    // Second edit: slide by 25 from the new state.
+    EditOptions slide;
+    slide.slide_ = 25;
+    const std::string again = edit_svg(after, {}, slide);
+    auto c2 = node_centroids(again);
+    for (int k = 1; k <= 7; ++k) {
+      const std::string id = "p" + std::to_string(k);
+      const double s0 = foot(g.curve_, c[id]), s1 = foot(g.curve_, c2[id]);
+      if (s0 > 0 && s1 < g.curve_.length()) CHECK(s1 - s0 == Approx(25).margin(0.5));
+    }
+  }
+}
+
+TEST_CASE("edit document: mirrored pairs and a closed ring through the stored records") {
+  Layout l;
+  l.closed = true;
+  l.count = 8;
+  l.start = 0;
+  l.mirrored = true;
+  l.offset = 15;
+  const GuideCurve ring = circle_curve(Point(600, 500), 300);
+  l.spacing = ring.length() / 8;
+  GeneratedArrangement g = generate_arrangement(ring, l);
+  EditOptions o;
+  o.slide_ = 0.5;
+  o.slide_fraction_ = true;
+  const std::string after = edit_svg(tagged_svg(g), {"vecsym-a1"}, o);
+  auto c = node_centroids(after);
+  REQUIRE(c.size() == 16);
+  for (int k = 0; k < 8; ++k) {
+    const Point mid = 0.5 * (c["p" + std::to_string(2 * k + 1)] + c["p" + std::to_string(2 * k + 2)]);
+    const double s = std::fmod(g.arc_[2 * k] + ring.length() / 16, ring.length());
+    CHECK(Geom::distance(mid, ring.at(s)) < 0.5);
+  }
+}

@@ -3,6 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include <2geom/svg-path-writer.h>
+
+#include "vecsym/document.h"
+#include "vecsym/scene.h"
 
 namespace vecsym::testing {
 
@@ -66,4 +72,80 @@ GeneratedArrangement generate_arrangement(const GuideCurve& curve, const Layout&
   return g;
 }
 
+namespace {
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+std::string matrix(const Affine& m) {
+  std::string s = "matrix(";
+  for (int i = 0; i < 6; ++i) s += (i ? "," : "") + num(m[i]);
+  return s + ")";
+}
+}  // namespace
+
+std::string tagged_svg(const GeneratedArrangement& g, bool in_place, const std::string& extra) {
+  const EditArrangement& a = g.arrangement_;
+  const std::string motif_data = Geom::write_svg_path(g.motif_, 10, false, false);
+  const std::string path_data = Geom::write_svg_path(Geom::PathVector(a.path_), 10, false, false);
+  std::string ids, positions, pairs;
+  for (std::size_t k = 0; k < a.elements_.size(); ++k) {
+    ids += (k ? " e" : "e") + std::to_string(k + 1);
+    positions += (k ? " " : "") + num(a.elements_[k].position_);
+  }
+  for (auto [x, y] : a.pairs_)
+    pairs += (pairs.empty() ? "e" : ";e") + std::to_string(x + 1) + " e" + std::to_string(y + 1);
+  std::string svg =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:vecsym=\"urn:vecsym:1\" "
+      "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" width=\"1200\" height=\"1000\" "
+      "viewBox=\"0 0 1200 1000\">\n";
+  svg += extra;
+  if (!in_place)
+    svg += "<g id=\"vecsym-a1\" vecsym:role=\"arrangement\" vecsym:arrangement=\"a1\" vecsym:path=\"" +
+           path_data + "\">\n";
+  for (std::size_t k = 0; k < a.elements_.size(); ++k) {
+    const std::string e = "e" + std::to_string(k + 1);
+    const std::string tags = " vecsym:element=\"" + e + "\" vecsym:class=\"c1\" vecsym:arrangement=\"a1\"";
+    const std::string path = "<path id=\"p" + std::to_string(k + 1) +
+                             "\" style=\"fill:#2a7;stroke:#063;stroke-width:1\" transform=\"" +
+                             matrix(g.frames_[k]) + "\" d=\"" + motif_data + "\"" + (in_place ? tags : "") + "/>";
+    if (in_place) svg += path + "\n";
+    else svg += "<g id=\"vecsym-" + e + "\" vecsym:role=\"element\"" + tags + ">" + path + "</g>\n";
+  }
+  if (!in_place) svg += "</g>\n";
+  svg += "<g id=\"vecsym-overlay\" inkscape:groupmode=\"layer\" vecsym:role=\"overlay\">\n";
+  svg += "<path id=\"vecsym-path-a1\" d=\"" + path_data + "\" style=\"fill:none;stroke:#f0f\" vecsym:shows=\"a1\" "
+         "vecsym:arrangement=\"a1\" vecsym:kind=\"curvilinear\" vecsym:path=\"" + path_data +
+         "\" vecsym:elements=\"" + ids + "\" vecsym:positions=\"" + positions + "\" vecsym:closed=\"" +
+         (a.closed_ ? "true" : "false") + "\" vecsym:spacing-rule=\"" +
+         (a.rule_ == SpacingRule::kProportional ? "proportional" : "constant") + "\" vecsym:spacing=\"1\" "
+         "vecsym:scale-step=\"" + num(a.scale_step_) + "\" vecsym:mirrored=\"" + (a.pairs_.empty() ? "false" : "true") +
+         "\" vecsym:pairs=\"" + pairs + "\"/>\n";
+  for (std::size_t k = 0; k < a.elements_.size(); ++k) {
+    const EditElement& e = a.elements_[k];
+    const std::string id = "e" + std::to_string(k + 1);
+    svg += "<circle id=\"vecsym-mark-" + id + "\" cx=\"" + num(e.centroid_.x()) + "\" cy=\"" + num(e.centroid_.y()) +
+           "\" r=\"2\" vecsym:shows=\"" + id + "\" vecsym:element=\"" + id +
+           "\" vecsym:class=\"c1\" vecsym:arrangement=\"a1\" vecsym:position=\"" + num(e.position_) +
+           "\" vecsym:centroid=\"" + num(e.centroid_.x()) + " " + num(e.centroid_.y()) +
+           "\" vecsym:frame=\"0 1 0\" vecsym:transform=\"" + matrix(g.frames_[0].inverse() * g.frames_[k]) +
+           "\" vecsym:sources=\"p" + std::to_string(k + 1) + "\" vecsym:length=\"" + num(e.size_) + "\"/>\n";
+  }
+  return svg + "</g>\n</svg>\n";
+}
+
+std::map<std::string, Point> node_centroids(const std::string& svg) {
+  std::map<std::string, Point> out;
+  auto doc = load_document(svg);
+  if (!doc) return out;
+  const Scene scene = scan(*doc);
+  std::map<std::string, Geom::PathVector> curves;
+  for (const SceneCurve& c : scene.curves_) {
+    const std::string& id = scene.nodes_[c.node_].id_;
+    if (!id.empty() && id.rfind("vecsym-", 0) != 0) curves[id].push_back(c.path_);
+  }
+  for (const auto& [id, pv] : curves) out[id] = curve_centroid(pv);
+  return out;
+}
 }  // namespace vecsym::testing

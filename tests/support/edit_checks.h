@@ -1,6 +1,9 @@
 #pragma once
 /// Independent measurements for the edit and brush tests (issue 6): arc length of a point's foot
 /// on a guide curve by brute force, orientation relative to the tangent, curve length.
+#include <map>
+#include <string>
+
 #include <2geom/pathvector.h>
 
 #include "support/scenes.h"
@@ -37,4 +40,13 @@ struct Layout {
 /// along() placements of `l`; mirrored layouts add a mirrored twin of every element (pairs).
 GeneratedArrangement generate_arrangement(const GuideCurve& curve, const Layout& l);
 
+/// The SVG that detect's tagging writes for `g` (tag_schema.h): one `<path id="pK">` per element
+/// (the motif's data under a `transform`), wrapped in element groups and an arrangement group
+/// (or, with `in_place`, tagged with attributes on the paths), and the overlay's records.
+std::string tagged_svg(const GeneratedArrangement& g, bool in_place = false,
+                       const std::string& extra = "");
+
+/// Length-weighted centroid (Eq. 4) of every drawn node with an id, in root user space, as the
+/// scene stage reads the document.
+std::map<std::string, Point> node_centroids(const std::string& svg);
 }  // namespace vecsym::testing
