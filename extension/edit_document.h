@@ -23,4 +23,37 @@ struct EditDocumentOptions {
 Expected<int> edit_document(pugi::xml_document& xml, const std::vector<std::string>& ids,
                             const EditDocumentOptions& options);
 
+struct BrushDocumentOptions {
+  /// Number of copies (default 0: as many as fit on the path).
+  int count_ = 0;
+  /// `<use>` clones of the prototype's nodes instead of plain copies (default false).
+  bool clones_ = false;
+};
+
+/// Brush the selected arrangement (or the selected element or mirrored pair of one) along the one
+/// selected path that is not part of any detection (paper §5.1, Fig. 13). The copies go into a
+/// new arrangement group right after the path, carrying the same records as detected ones, so
+/// that Edit works on them. Returns the number of copies (0: the selection holds no tagged
+/// arrangement; the document is untouched).
+Expected<int> brush_document(pugi::xml_document& xml, const std::vector<std::string>& ids,
+                             const BrushDocumentOptions& options);
+
+struct CloneDocumentOptions {
+  /// Largest distance between an instance's geometry and the prototype's mapped onto it, as a
+  /// fraction of the instance's size (default 1e-5): only exact repeats become clones.
+  double tolerance_ = 1e-5;
+};
+
+struct CloneSummary {
+  int classes_ = 0;   ///< classes that got clones
+  int clones_ = 0;    ///< nodes replaced by `<use>`
+  int skipped_ = 0;   ///< instances left as they were (other style, structure or not exact)
+};
+
+/// Replace repeats by clones (beyond the paper): for every class of tagged elements, each
+/// instance node whose own style equals its prototype node's and whose geometry is the
+/// prototype's under an affine map becomes a `<use>` of the prototype node with that map,
+/// keeping its id, label and tags. The rendering does not change.
+CloneSummary clone_document(pugi::xml_document& xml, const CloneDocumentOptions& options);
+
 }  // namespace vecsym

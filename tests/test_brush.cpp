@@ -128,3 +128,73 @@ TEST_CASE("brush: the brushed arrangement is editable") {
     CHECK(std::abs(std::remainder(s - gap * (double(k) + 0.5), target.length())) < 0.75);
   }
 }
+
+// --- on a tagged document (extension/edit_document.h) ---
+
+#include <2geom/svg-path-writer.h>
+
+#include "edit_document.h"
+#include "svg_write.h"
+#include "vecsym/document.h"
+
+namespace {
+
+std::string run_brush(const std::string& svg, const std::vector<std::string>& ids, bool clones) {
+  auto doc = load_document(svg);
+  REQUIRE(doc);
+  Document d = *doc;
+  BrushDocumentOptions o;
+  o.clones_ = clones;
+  auto placed = brush_document(d.xml_mutable(), ids, o);
+  REQUIRE(placed);
+  CHECK(*placed > 0);
+  return serialize_document(d.xml());
+}
+
+/// Centroids of the copies of node `source` (ids "source-N" for copies, "source-clone…" for clones).
+std::vector<Point> copies_of(const std::string& svg, const std::string& source) {
+  std::vector<std::pair<std::size_t, Point>> found;
+  for (const auto& [id, c] : node_centroids(svg))
+    if (id.rfind(source + "-", 0) == 0) found.emplace_back(found.size(), c);
+  std::vector<Point> out;
+  for (const auto& [k, c] : found) out.push_back(c);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("brush document: copies and clones along a drawn path, then Edit on them") {
+  GeneratedArrangement src = make_source(sine_curve(Point(100, 200), 700, 60, 1.0, 0.0), 8, 75, 28, false, 0, 1.0, false);
+  GuideCurve target = s_curve(Point(150, 650), 800, 120, 0.0);
+  const std::string stroke = "<path id=\"stroke\" style=\"fill:none;stroke:#888\" d=\"" +
+                             Geom::write_svg_path(target.as_path(), 10, false, false) + "\"/>\n";
+  const std::string svg = tagged_svg(src, false, stroke);
+  for (bool clones : {false, true}) {
+    const std::string out = run_brush(svg, {"p4", "stroke"}, clones);
+    std::vector<Point> copies = copies_of(out, "p4");
+    const int expect = static_cast<int>(std::floor(target.length() / 75)) + 1;
+    REQUIRE(static_cast<int>(copies.size()) == expect);
+    std::vector<double> s;
+    for (Point c : copies) s.push_back(foot(target, c));
+    std::sort(s.begin(), s.end());
+    for (int k = 0; k < expect; ++k) CHECK(s[k] == Approx(75.0 * k).margin(0.75));
+    // Originals untouched, drawn path kept.
+    CHECK(node_centroids(out).count("stroke") == 1);
+    CHECK(out.find(clones ? "<use" : "p4-2") != std::string::npos);
+
+    // The brushed arrangement carries records: Edit slides it.
+    auto doc = load_document(out);
+    REQUIRE(doc);
+    Document d = *doc;
+    EditDocumentOptions eo;
+    eo.edit_.slide_ = 30;
+    auto edited = edit_document(d.xml_mutable(), {"vecsym-a2"}, eo);
+    REQUIRE(edited);
+    CHECK(*edited == 1);
+    std::vector<Point> moved = copies_of(serialize_document(d.xml()), "p4");
+    std::vector<double> s2;
+    for (Point c : moved) s2.push_back(foot(target, c));
+    std::sort(s2.begin(), s2.end());
+    for (int k = 0; k + 1 < expect; ++k) CHECK(s2[k] == Approx(75.0 * k + 30).margin(0.75));
+  }
+}

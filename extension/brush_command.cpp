@@ -1,0 +1,56 @@
+// `vecsym brush` / Brush Along Path…: copies of a learned arrangement along a drawn path
+// (paper §5.1, Fig. 13; edit_document.h).
+#include <memory>
+
+#include "command.h"
+#include "detect_first.h"
+#include "edit_document.h"
+#include "option_table.h"
+#include "svg_write.h"
+#include "vecsym/document.h"
+
+namespace vecsym {
+namespace {
+
+Expected<CommandResult> run_brush(const BrushDocumentOptions& options, const std::string& input,
+                                  const CommonOptions& common) {
+  auto loaded = load_document(input);
+  if (!loaded) {
+    Error e = loaded.error();
+    e.message_ = "cannot read document: " + e.message_;
+    return e;
+  }
+  Document document = *loaded;
+  auto placed = brush_document(document.xml_mutable(), common.ids_, options);
+  if (!placed) return placed.error();
+  if (*placed == 0) {
+    const std::vector<std::string> ids = detect_and_tag(document, common.ids_);
+    placed = brush_document(document.xml_mutable(), ids, options);
+    if (!placed) return placed.error();
+    if (*placed == 0) return Error{"no arrangement found in the selection to brush with"};
+  }
+  CommandResult result;
+  result.stdout_ = serialize_document(document.xml());
+  result.summary_ = "vecsym: brushed " + std::to_string(*placed) + " copies";
+  return result;
+}
+
+}  // namespace
+
+Command brush_command() {
+  return Command{
+      "brush", "place copies of a detected arrangement's elements along a selected path by its rule",
+      [](CLI::App& app) -> CommandAction {
+        auto options = std::make_shared<BrushDocumentOptions>();
+        app.add_option("--count", options->count_,
+                       "number of copies; 0: as many as fit on the path" + default_text("0"))
+            ->check(CLI::NonNegativeNumber);
+        app.add_flag("--clones", options->clones_,
+                     "make <use> clones of the prototype instead of plain copies" + default_text("false"));
+        return [options](const std::string& input, const CommonOptions& common) {
+          return run_brush(*options, input, common);
+        };
+      }};
+}
+
+}  // namespace vecsym
