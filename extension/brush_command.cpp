@@ -14,21 +14,14 @@ namespace {
 
 Expected<CommandResult> run_brush(const BrushDocumentOptions& options, const std::string& input,
                                   const CommonOptions& common) {
-  auto loaded = load_document(input);
-  if (!loaded) {
-    Error e = loaded.error();
-    e.message_ = "cannot read document: " + e.message_;
-    return e;
-  }
+  auto loaded = load_input(input);
+  if (!loaded) return loaded.error();
   Document document = *loaded;
-  auto placed = brush_document(document.xml_mutable(), common.ids_, options);
+  auto placed = with_detection(document, common.ids_, [&](const std::vector<std::string>& ids) {
+    return brush_document(document.xml_mutable(), ids, options);
+  });
   if (!placed) return placed.error();
-  if (*placed == 0) {
-    const std::vector<std::string> ids = detect_and_tag(document, common.ids_);
-    placed = brush_document(document.xml_mutable(), ids, options);
-    if (!placed) return placed.error();
-    if (*placed == 0) return Error{"no arrangement found in the selection to brush with"};
-  }
+  if (*placed == 0) return Error{"no arrangement found in the selection to brush with"};
   CommandResult result;
   result.stdout_ = serialize_document(document.xml());
   result.summary_ = "vecsym: brushed " + std::to_string(*placed) + " copies";

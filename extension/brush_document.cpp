@@ -18,11 +18,6 @@ namespace {
 
 constexpr const char* kXlinkNamespace = "http://www.w3.org/1999/xlink";
 
-bool is_shape(pugi::xml_node n) {
-  static const std::set<std::string_view> shapes{"path", "line", "polyline", "polygon", "rect", "circle", "ellipse"};
-  return shapes.count(local_name(n)) != 0;
-}
-
 /// A drawn shape that no detection owns: no vecsym tag on it or on an ancestor.
 bool untagged(pugi::xml_node n, const VecsymNames& names) {
   for (; n && n.type() == pugi::node_element; n = n.parent())
@@ -72,11 +67,11 @@ Expected<int> brush_document(pugi::xml_document& xml, const std::vector<std::str
                              const BrushDocumentOptions& options) {
   pugi::xml_node root = xml.document_element();
   const VecsymNames names(root);
+  const std::map<std::string, pugi::xml_node> by_id = nodes_by_id(root);
   std::vector<pugi::xml_node> drawn;
-  for (const std::string& id : ids) {
-    pugi::xml_node n = root.find_node([&](pugi::xml_node x) { return id == x.attribute("id").value(); });
-    if (n && is_shape(n) && untagged(n, names)) drawn.push_back(n);
-  }
+  for (const std::string& id : ids)
+    if (auto n = by_id.find(id); n != by_id.end() && is_shape(n->second) && untagged(n->second, names))
+      drawn.push_back(n->second);
   if (drawn.size() != 1)
     return Error{"select one arrangement (or one element or mirrored pair of it) and one path to brush along"};
   std::vector<std::string> source_ids;

@@ -17,4 +17,14 @@ std::vector<std::string> detect_and_tag(Document& document, const std::vector<st
   return options.scan_.ids_;
 }
 
+Expected<Document> load_input(const std::string& input) {
+  auto loaded = load_document(input);
+  if (!loaded) {
+    Error e = loaded.error();
+    e.message_ = "cannot read document: " + e.message_;
+    return e;
+  }
+  return *loaded;
+}
+
 }  // namespace vecsym

@@ -5,11 +5,24 @@
 #include <vector>
 
 #include "vecsym/document.h"
+#include "vecsym/error.h"
 
 namespace vecsym {
 
 /// Clear earlier tagging, detect (default options) in the selected objects (the whole document
 /// for no ids) and tag the document. Returns the selection carried over to the new tagging.
 std::vector<std::string> detect_and_tag(Document& document, const std::vector<std::string>& ids);
+
+/// The document of a command's input, with "cannot read document: " before a load error.
+Expected<Document> load_input(const std::string& input);
+
+/// Run `step(ids)` (an Expected<int> count of things done); when it did nothing, detect in the
+/// selection and run it again on the carried-over selection.
+template <class Step>
+Expected<int> with_detection(Document& document, const std::vector<std::string>& ids, Step step) {
+  Expected<int> done = step(ids);
+  if (!done || *done != 0) return done;
+  return step(detect_and_tag(document, ids));
+}
 
 }  // namespace vecsym

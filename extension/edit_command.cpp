@@ -18,25 +18,18 @@ struct EditState {
 
 Expected<CommandResult> run_edit(const EditState& state, const std::string& input,
                                  const CommonOptions& common) {
-  auto loaded = load_document(input);
-  if (!loaded) {
-    Error e = loaded.error();
-    e.message_ = "cannot read document: " + e.message_;
-    return e;
-  }
+  auto loaded = load_input(input);
+  if (!loaded) return loaded.error();
   Document document = *loaded;
   EditDocumentOptions options = state.options_;
   options.edit_.slide_fraction_ = state.slide_unit_ == "spacing";
-  auto edited = edit_document(document.xml_mutable(), common.ids_, options);
+  auto edited = with_detection(document, common.ids_, [&](const std::vector<std::string>& ids) {
+    return edit_document(document.xml_mutable(), ids, options);
+  });
   if (!edited) return edited.error();
-  if (*edited == 0) {
-    const std::vector<std::string> ids = detect_and_tag(document, common.ids_);
-    edited = edit_document(document.xml_mutable(), ids, options);
-    if (!edited) return edited.error();
-    if (*edited == 0)
-      return Error{"no arrangement found in the selection (select an element of a detected "
-                   "arrangement, or the objects to detect one in)"};
-  }
+  if (*edited == 0)
+    return Error{"no arrangement found in the selection (select an element of a detected "
+                 "arrangement, or the objects to detect one in)"};
   CommandResult result;
   result.stdout_ = serialize_document(document.xml());
   result.summary_ = "vecsym: edited " + std::to_string(*edited) + " arrangement(s)";

@@ -54,6 +54,8 @@ struct CloneSummary {
 /// instance node whose own style equals its prototype node's and whose geometry is the
 /// prototype's under an affine map becomes a `<use>` of the prototype node with that map,
 /// keeping its id, label and tags. The rendering does not change.
-CloneSummary clone_document(pugi::xml_document& xml, const CloneDocumentOptions& options);
+/// With ids, only the classes of the selected elements.
+CloneSummary clone_document(pugi::xml_document& xml, const std::vector<std::string>& ids,
+                            const CloneDocumentOptions& options);
 
 }  // namespace vecsym

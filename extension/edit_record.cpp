@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <2geom/svg-path-parser.h>
@@ -161,6 +162,31 @@ std::vector<RecordArrangement> read_arrangements(pugi::xml_node root, const Vecs
   return out;
 }
 
+SelectedRecord selected_record(pugi::xml_node node, pugi::xml_node root, const VecsymNames& names) {
+  SelectedRecord out;
+  for (pugi::xml_node n = node; n && n != root; n = n.parent()) {
+    const std::string role = names.get(n, tag::kRole);
+    if (role == tag::kRoleOverlay) break;
+    if (role == tag::kRoleArrangement) { out.arrangement_ = names.get(n, tag::kArrangement); break; }
+    const auto elements = split_words(names.get(n, tag::kElement));
+    if (!elements.empty()) { out.element_ = elements.front(); break; }
+    if (!names.get(n, tag::kPositions).empty()) { out.arrangement_ = names.get(n, tag::kArrangement); break; }
+  }
+  return out;
+}
+
+std::map<std::string, pugi::xml_node> nodes_by_id(pugi::xml_node root) {
+  std::map<std::string, pugi::xml_node> by_id;
+  for (pugi::xml_node n : elements_in_order(root))
+    if (auto id = n.attribute("id")) by_id.emplace(id.value(), n);
+  return by_id;
+}
+
+bool is_shape(pugi::xml_node n) {
+  static const std::set<std::string_view> shapes{"path", "line", "polyline", "polygon", "rect", "circle", "ellipse"};
+  return shapes.count(local_name(n)) != 0;
+}
+
 std::vector<Picked> pick(const std::vector<RecordArrangement>& arrangements,
                          const std::vector<std::string>& ids, pugi::xml_node root,
                          const VecsymNames& names) {
@@ -169,9 +195,7 @@ std::vector<Picked> pick(const std::vector<RecordArrangement>& arrangements,
     for (std::size_t a = 0; a < arrangements.size(); ++a) out.push_back({a, std::nullopt});
     return out;
   }
-  std::map<std::string, pugi::xml_node> by_id;
-  for (pugi::xml_node n : elements_in_order(root))
-    if (auto id = n.attribute("id")) by_id.emplace(id.value(), n);
+  const std::map<std::string, pugi::xml_node> by_id = nodes_by_id(root);
   auto add = [&](std::size_t a, std::optional<std::size_t> e) {
     for (Picked& p : out)
       if (p.arrangement_ == a) {
@@ -183,15 +207,9 @@ std::vector<Picked> pick(const std::vector<RecordArrangement>& arrangements,
   for (const std::string& id : ids) {
     auto found = by_id.find(id);
     if (found == by_id.end()) continue;
-    std::string eid, aid;
-    for (pugi::xml_node n = found->second; n && n != root; n = n.parent()) {
-      const std::string role = names.get(n, tag::kRole);
-      if (role == tag::kRoleOverlay) break;
-      if (role == tag::kRoleArrangement) { aid = names.get(n, tag::kArrangement); break; }
-      const auto elements = split_words(names.get(n, tag::kElement));
-      if (!elements.empty()) { eid = elements.front(); break; }
-      if (!names.get(n, tag::kPositions).empty()) { aid = names.get(n, tag::kArrangement); break; }
-    }
+    const SelectedRecord sel = selected_record(found->second, root, names);
+    const std::string& eid = sel.element_;
+    const std::string& aid = sel.arrangement_;
     for (std::size_t a = 0; a < arrangements.size(); ++a) {
       if (!aid.empty() && arrangements[a].id_ == aid) add(a, std::nullopt);
       for (std::size_t k = 0; !eid.empty() && k < arrangements[a].elements_.size(); ++k)

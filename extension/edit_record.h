@@ -2,6 +2,7 @@
 /// Reading and writing the stored arrangement records (tag_schema.h) for Edit, Brush and Clone:
 /// which arrangement and element the user selected, where each element's nodes are, and the
 /// coordinate maps needed to write a root-space motion back as a `transform` attribute.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +50,19 @@ struct RecordArrangement {
 
 /// Every arrangement stored in the document.
 std::vector<RecordArrangement> read_arrangements(pugi::xml_node root, const VecsymNames& names);
+
+/// The element (first of its list) or arrangement a selected node belongs to: the node itself or
+/// its nearest tagged ancestor; empty strings for untagged nodes and overlay items.
+struct SelectedRecord {
+  std::string element_, arrangement_;
+};
+SelectedRecord selected_record(pugi::xml_node node, pugi::xml_node root, const VecsymNames& names);
+
+/// Every element with an id under `root`, by id.
+std::map<std::string, pugi::xml_node> nodes_by_id(pugi::xml_node root);
+
+/// A basic shape or path (what Brush draws along and Clone replaces).
+bool is_shape(pugi::xml_node node);
 
 /// What a selection (`--id`s) picks: arrangements, each with the picked element, if any.
 struct Picked {

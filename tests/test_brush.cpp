@@ -168,7 +168,9 @@ TEST_CASE("brush document: copies and clones along a drawn path, then Edit on th
   GuideCurve target = s_curve(Point(150, 650), 800, 120, 0.0);
   const std::string stroke = "<path id=\"stroke\" style=\"fill:none;stroke:#888\" d=\"" +
                              Geom::write_svg_path(target.as_path(), 10, false, false) + "\"/>\n";
-  const std::string svg = tagged_svg(src, false, stroke);
+  TaggedSvgOptions t;
+  t.extra_ = stroke;
+  const std::string svg = tagged_svg(src, t);
   for (bool clones : {false, true}) {
     const std::string out = run_brush(svg, {"p4", "stroke"}, clones);
     std::vector<Point> copies = copies_of(out, "p4");

@@ -273,7 +273,9 @@ std::string edit_svg(const std::string& svg, const std::vector<std::string>& ids
 TEST_CASE("edit document: spacing rewrites transforms, not path data, and a second edit continues") {
   GeneratedArrangement g = generate_arrangement(s_curve(Point(100, 400), 800, 120, 0.2), Layout{});
   for (bool in_place : {false, true}) {
-    const std::string before = tagged_svg(g, in_place);
+    TaggedSvgOptions t;
+    t.in_place_ = in_place;
+    const std::string before = tagged_svg(g, t);
     EditOptions o;
     o.spacing_ = 1.5;
     // The selected artwork node p3 is the anchor.

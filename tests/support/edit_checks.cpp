@@ -85,7 +85,8 @@ std::string matrix(const Affine& m) {
 }
 }  // namespace
 
-std::string tagged_svg(const GeneratedArrangement& g, bool in_place, const std::string& extra) {
+std::string tagged_svg(const GeneratedArrangement& g, const TaggedSvgOptions& options) {
+  const bool in_place = options.in_place_;
   const EditArrangement& a = g.arrangement_;
   const std::string motif_data = Geom::write_svg_path(g.motif_, 10, false, false);
   const std::string path_data = Geom::write_svg_path(Geom::PathVector(a.path_), 10, false, false);
@@ -100,7 +101,7 @@ std::string tagged_svg(const GeneratedArrangement& g, bool in_place, const std::
       "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:vecsym=\"urn:vecsym:1\" "
       "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" width=\"1200\" height=\"1000\" "
       "viewBox=\"0 0 1200 1000\">\n";
-  svg += extra;
+  svg += options.extra_;
   if (!in_place)
     svg += "<g id=\"vecsym-a1\" vecsym:role=\"arrangement\" vecsym:arrangement=\"a1\" vecsym:path=\"" +
            path_data + "\">\n";
@@ -108,8 +109,10 @@ std::string tagged_svg(const GeneratedArrangement& g, bool in_place, const std::
     const std::string e = "e" + std::to_string(k + 1);
     const std::string tags = " vecsym:element=\"" + e + "\" vecsym:class=\"c1\" vecsym:arrangement=\"a1\"";
     const std::string path = "<path id=\"p" + std::to_string(k + 1) +
-                             "\" style=\"fill:#2a7;stroke:#063;stroke-width:1\" transform=\"" +
-                             matrix(g.frames_[k]) + "\" d=\"" + motif_data + "\"" + (in_place ? tags : "") + "/>";
+                             "\" style=\"" + options.style_ + "\"" +
+                             (options.baked_ ? "" : " transform=\"" + matrix(g.frames_[k]) + "\"") + " d=\"" +
+                             (options.baked_ ? Geom::write_svg_path(g.motif_ * g.frames_[k], 10, false, false) : motif_data) +
+                             "\"" + (in_place ? tags : "") + "/>";
     if (in_place) svg += path + "\n";
     else svg += "<g id=\"vecsym-" + e + "\" vecsym:role=\"element\"" + tags + ">" + path + "</g>\n";
   }

@@ -43,8 +43,15 @@ GeneratedArrangement generate_arrangement(const GuideCurve& curve, const Layout&
 /// The SVG that detect's tagging writes for `g` (tag_schema.h): one `<path id="pK">` per element
 /// (the motif's data under a `transform`), wrapped in element groups and an arrangement group
 /// (or, with `in_place`, tagged with attributes on the paths), and the overlay's records.
-std::string tagged_svg(const GeneratedArrangement& g, bool in_place = false,
-                       const std::string& extra = "");
+/// `extra` goes before the artwork; `baked` writes transformed coordinates instead of a
+/// transform; `style` paints every path.
+struct TaggedSvgOptions {
+  bool in_place_ = false;
+  bool baked_ = false;
+  std::string extra_;
+  std::string style_ = "fill:#2a7;stroke:#063;stroke-width:1";
+};
+std::string tagged_svg(const GeneratedArrangement& g, const TaggedSvgOptions& options = {});
 
 /// Length-weighted centroid (Eq. 4) of every drawn node with an id, in root user space, as the
 /// scene stage reads the document.
