@@ -55,6 +55,7 @@ constexpr double kLargeMedianMs = 3000.0;
 constexpr int kSlopeFrom = 100, kSlopeTo = 3000;
 constexpr double kMaxSlope = 1.3;
 constexpr double kLargeRssMb = 300.0;
+constexpr double kAllN = 1e300;  ///< upper bound of "all N"
 
 struct Row {
   Case case_;
@@ -136,16 +137,13 @@ void print_stage_table(const std::vector<Row>& rows, int stage_runs) {
       auto it = row.result_.stages_ms_.find(s);
       cells.push_back(it == row.result_.stages_ms_.end() ? "-" : fixed(it->second.median_, 1));
     }
-    if (has_total) {
-      auto total = row.result_.stages_ms_.find("total");
-      cells.push_back(total != row.result_.stages_ms_.end() && row.result_.wall_ms_.count_
-                          ? fixed(row.result_.wall_ms_.median_ - total->second.median_, 1)
-                          : "-");
-    }
+    if (has_total) cells.push_back(ms(row.result_.outside_ms_, &Summary::median_));
     t.add(cells);
   }
   std::cout << "\nStage times, ms: the report's timing_ms, median of " << stage_runs
-            << " --timing run(s); outside = wall median − total (exec, load, parse, report, exit)\n";
+            << " --timing run(s);\n"
+            << "outside = that run's wall time − its total (exec, reading and parsing the SVG, writing the report, "
+               "exit)\n";
   t.print(std::cout);
 }
 
@@ -159,7 +157,7 @@ void series_points(const std::vector<Row>& rows, const std::string& series, std:
     }
 }
 
-std::optional<double> series_slope(const std::vector<Row>& rows, const std::string& series, double lo, double hi) {
+std::optional<LogLogFit> series_slope(const std::vector<Row>& rows, const std::string& series, double lo, double hi) {
   std::vector<double> n, t;
   series_points(rows, series, n, t);
   return log_log_slope(n, t, lo, hi);
@@ -172,7 +170,14 @@ const Row* find_row(const std::vector<Row>& rows, const std::string& series, int
   return nullptr;
 }
 
-std::string slope_text(const std::optional<double>& s) { return s ? fixed(*s, 2) : "-"; }
+/// "1.12", or "1.12 (N 100..1000)" when the points do not span [lo, hi].
+std::string slope_text(const std::optional<LogLogFit>& s, double lo, double hi) {
+  if (!s) return "-";
+  std::string text = fixed(s->slope_, 2);
+  if (s->x_min_ > lo || s->x_max_ < hi)
+    text += " (N " + fixed(s->x_min_, 0) + ".." + fixed(s->x_max_, 0) + ")";
+  return text;
+}
 
 void print_slopes(const std::vector<Row>& rows, const std::vector<std::string>& series) {
   std::cout << "\nLog-log slope of median wall time against N (least squares)\n";
@@ -185,8 +190,8 @@ void print_slopes(const std::vector<Row>& rows, const std::vector<std::string>& 
         n.push_back(row.case_.n_);
         samples.push_back(row.result_.document_.at("samples"));
       }
-    t.add({s, slope_text(series_slope(rows, s, kSlopeFrom, kSlopeTo)), slope_text(series_slope(rows, s, 0, 1e300)),
-           slope_text(log_log_slope(n, samples, 0, 1e300))});
+    t.add({s, slope_text(series_slope(rows, s, kSlopeFrom, kSlopeTo), kSlopeFrom, kSlopeTo),
+           slope_text(series_slope(rows, s, 0, kAllN), 0, kAllN), slope_text(log_log_slope(n, samples, 0, kAllN), 0, kAllN)});
   }
   t.print(std::cout);
 }
@@ -224,8 +229,12 @@ void print_targets(const std::vector<Row>& rows, const std::vector<std::string>&
              "FAIL"});
     else
       add("N=" + std::to_string(kLargeN) + " median" + tag, large_ms, " ms", true, kLargeMedianMs, 0);
-    add("slope N " + std::to_string(kSlopeFrom) + ".." + std::to_string(kSlopeTo) + tag,
-        series_slope(rows, s, kSlopeFrom, kSlopeTo), "", true, kMaxSlope, 2);
+    // The slope target needs both ends of the range measured.
+    std::optional<double> slope;
+    if (auto fit = series_slope(rows, s, kSlopeFrom, kSlopeTo); fit && fit->x_min_ == kSlopeFrom && fit->x_max_ == kSlopeTo)
+      slope = fit->slope_;
+    add("slope N " + std::to_string(kSlopeFrom) + ".." + std::to_string(kSlopeTo) + tag, slope, "", true, kMaxSlope,
+        2);
     add("peak RSS at N=" + std::to_string(kLargeN) + tag, large_rss, " MB", true, kLargeRssMb, 0);
   }
   t.print(std::cout);
@@ -255,6 +264,7 @@ int main(int argc, char** argv) {
   bool quick = false, no_inkex = false, no_drawings = false;
   int stage_runs = kDefaultStageRuns;
   double timeout_s = static_cast<double>(config.timeout_.count()) / 1000.0;
+  double budget_s = static_cast<double>(config.case_budget_.count()) / 1000.0;
   app.add_flag("--quick", quick, "smoke run: N <= " + std::to_string(kQuickMaxSize) +
                                      ", 1 run each, inkex skipped when absent");
   app.add_option("--exe", config.exe_, "the vecsym executable")->capture_default_str();
@@ -270,6 +280,8 @@ int main(int argc, char** argv) {
   app.add_option("--inkex-dir", config.inkex_dir_, "PYTHONPATH for inkex")->capture_default_str();
   app.add_option("--inkex-script", config.inkex_script_, "the no-op effect")->capture_default_str();
   app.add_option("--timeout", timeout_s, "seconds before a run is killed")->capture_default_str();
+  app.add_option("--case-budget", budget_s, "seconds per case after which no more runs start")
+      ->capture_default_str();
   app.add_option("--workdir", work_dir, "where generated scenes are written (default: a new temp dir)");
   CLI11_PARSE(app, argc, argv);
 
@@ -281,6 +293,7 @@ int main(int argc, char** argv) {
   config.stage_runs_ = std::max(1, stage_runs);
   config.runs_ = std::max(1, config.runs_);
   config.timeout_ = std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));
+  config.case_budget_ = std::chrono::milliseconds(static_cast<long long>(budget_s * 1000.0));
   if (!fs::exists(config.exe_)) {
     std::cerr << "vecsym_bench: no executable at " << config.exe_ << "\n";
     return 1;

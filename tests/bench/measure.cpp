@@ -80,18 +80,24 @@ CaseResult measure_case(const Case& c, const BenchConfig& config) {
   out.file_kb_ = static_cast<double>(std::filesystem::file_size(c.path_, ec)) / 1024.0;
 
   // Report runs first: the first of them also warms the page cache for the timed runs.
+  double spent_ms = 0.0;
+  const double budget_ms = static_cast<double>(config.case_budget_.count());
   std::map<std::string, std::vector<double>> stages;
+  std::vector<double> outside;
   const std::string report_path = config.scratch_dir_ + "/report.json";
-  for (int k = 0; k < config.stage_runs_ && out.error_.empty(); ++k) {
+  for (int k = 0; k < config.stage_runs_ && out.error_.empty() && (k == 0 || spent_ms < budget_ms); ++k) {
     ProcessSpec spec{detect_argv(config, c, true), {}, report_path, config.timeout_};
     ProcessResult r = run_process(spec);
+    spent_ms += r.wall_ms_;
     if (!r.ok()) {
       out.error_ = failure("vecsym", r);
       out.timed_out_ = r.timed_out_;
-    } else {
-      read_report(report_path, stages, out.document_, out.error_);
+    } else if (read_report(report_path, stages, out.document_, out.error_) && stages.count("total") &&
+               stages["total"].size() == outside.size() + 1) {
+      outside.push_back(r.wall_ms_ - stages["total"].back());
     }
   }
+  out.outside_ms_ = summarize(outside);
   for (auto& [stage, values] : stages) {
     out.stages_ms_[stage] = summarize(values);
     out.stage_order_.push_back(stage);
@@ -104,9 +110,10 @@ CaseResult measure_case(const Case& c, const BenchConfig& config) {
   const ProcessSpec noop{{config.python_, config.inkex_script_, c.path_},
                          {{"PYTHONPATH", config.inkex_dir_}}, "/dev/null", config.timeout_};
   std::string inkex_error;
-  for (int k = 0; k < config.runs_; ++k) {
+  for (int k = 0; k < config.runs_ && (k == 0 || spent_ms < budget_ms); ++k) {
     if (out.error_.empty()) {
       ProcessResult r = run_process(detect);
+      spent_ms += r.wall_ms_;
       if (r.ok()) {
         wall.push_back(r.wall_ms_);
         out.max_rss_mb_ = std::max(out.max_rss_mb_, r.max_rss_mb_);
@@ -117,6 +124,7 @@ CaseResult measure_case(const Case& c, const BenchConfig& config) {
     }
     if (config.inkex_ && inkex_error.empty()) {
       ProcessResult r = run_process(noop);
+      spent_ms += r.wall_ms_;
       if (r.ok()) inkex.push_back(r.wall_ms_);
       else inkex_error = failure("inkex", r);
     }

@@ -16,6 +16,9 @@ struct BenchConfig {
   int runs_ = 5;                     ///< timed runs of each process
   int stage_runs_ = 3;               ///< --timing runs whose report is read
   std::chrono::milliseconds timeout_{120'000};
+  /// Once a case has spent this long, no further runs are started (the runs column says how many
+  /// were made); keeps the whole benchmark bounded while a stage is still slow.
+  std::chrono::milliseconds case_budget_{90'000};
   bool inkex_ = true;                ///< also time the inkex no-op
   std::string python_, inkex_dir_, inkex_script_;
   std::string scratch_dir_;          ///< where reports of the --timing runs go
@@ -34,6 +37,7 @@ struct CaseResult {
   double max_rss_mb_ = 0.0;                    ///< largest ru_maxrss over the timed runs
   std::map<std::string, Summary> stages_ms_;   ///< report's timing_ms, per stage
   std::vector<std::string> stage_order_;       ///< keys of stages_ms_ in pipeline order
+  Summary outside_ms_;                         ///< per --timing run: its wall time − its "total"
   std::map<std::string, double> document_;     ///< numbers of the report's "document"
   std::optional<Summary> inkex_ms_;            ///< the no-op effect, when run
   std::string error_;                          ///< empty when every run succeeded

@@ -18,10 +18,11 @@ Summary summarize(std::vector<double> values) {
   return s;
 }
 
-std::optional<double> log_log_slope(const std::vector<double>& x, const std::vector<double>& y, double lo,
+std::optional<LogLogFit> log_log_slope(const std::vector<double>& x, const std::vector<double>& y, double lo,
                                     double hi) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
+  LogLogFit fit;
   for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
     if (x[i] < lo || x[i] > hi || !(x[i] > 0) || !(y[i] > 0)) continue;
     const double lx = std::log(x[i]), ly = std::log(y[i]);
@@ -29,11 +30,15 @@ std::optional<double> log_log_slope(const std::vector<double>& x, const std::vec
     sy += ly;
     sxx += lx * lx;
     sxy += lx * ly;
+    fit.x_min_ = n ? std::min(fit.x_min_, x[i]) : x[i];
+    fit.x_max_ = n ? std::max(fit.x_max_, x[i]) : x[i];
     ++n;
   }
   const double denom = n * sxx - sx * sx;
   if (n < 2 || !(std::abs(denom) > 1e-12)) return std::nullopt;
-  return (n * sxy - sx * sy) / denom;
+  fit.slope_ = (n * sxy - sx * sy) / denom;
+  fit.points_ = n;
+  return fit;
 }
 
 }  // namespace vecsym::bench

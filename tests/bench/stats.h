@@ -13,9 +13,15 @@ struct Summary {
 /// Median (mean of the middle two for an even count), min and max; count 0 for no values.
 Summary summarize(std::vector<double> values);
 
+struct LogLogFit {
+  double slope_ = 0.0;
+  double x_min_ = 0.0, x_max_ = 0.0;  ///< range of the points used
+  int points_ = 0;
+};
+
 /// Least-squares slope of log(y) against log(x) over the points with lo <= x <= hi and x, y > 0;
 /// empty when fewer than two distinct x remain.
-std::optional<double> log_log_slope(const std::vector<double>& x, const std::vector<double>& y, double lo,
+std::optional<LogLogFit> log_log_slope(const std::vector<double>& x, const std::vector<double>& y, double lo,
                                     double hi);
 
 }  // namespace vecsym::bench
