@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <2geom/path.h>
+#include <2geom/pathvector.h>
 #include <pugixml.hpp>
 
 #include "vecsym/document.h"
@@ -36,7 +37,8 @@ struct SceneNode {
 struct SkipCounts {
   int text_ = 0;          ///< text, tspan, textPath, flowRoot
   int hidden_ = 0;        ///< display:none / visibility:hidden subtrees
-  int not_rendered_ = 0;  ///< defs (outside use), clipPath, mask, marker, pattern, metadata, …
+  int not_rendered_ = 0;  ///< defs (outside use), clipPath, mask, marker, pattern, metadata,
+                          ///< foreign elements, vecsym's own overlay layer, subtrees past max_depth_
   int non_finite_ = 0;    ///< geometry with NaN/Inf coordinates or a singular transform
   int bad_path_data_ = 0; ///< path data with an error (the part before it is used)
   int use_limit_ = 0;     ///< `use` references cut by a cycle or the instance limit
@@ -51,10 +53,18 @@ struct ScanOptions {
   /// Most curves taken from one document (default 2,000,000); the rest is counted in use_limit_.
   std::size_t max_curves_ = 2'000'000;
   /// Deepest element nesting walked (default 100,000); walking is iterative, never recursive.
+  /// Deeper subtrees are counted in not_rendered_.
   std::size_t max_depth_ = 100'000;
+  /// Most elements instantiated through `<use>` in total (default 1,000,000). Bounds the work of
+  /// `<use>` chains that multiply (10 uses of 10 uses of …) even when they draw nothing; once
+  /// reached, further `<use>` references are cut and counted in use_limit_.
+  std::size_t max_use_elements_ = 1'000'000;
 };
 
 struct Scene {
+  /// The document scanned. SceneNode::xml_/instance_ point into it; holding it here keeps them
+  /// valid for as long as the Scene lives (Document copies share the parsed tree).
+  Document document_;
   std::vector<SceneCurve> curves_;
   std::vector<SceneNode> nodes_;
   Geom::OptRect bbox_;                             ///< of all curves
