@@ -6,6 +6,8 @@
 #include <fstream>
 #include <limits>
 
+#include <unistd.h>
+
 #include <2geom/path.h>
 
 #include "vecsym/options.h"
@@ -66,7 +68,9 @@ Detection sample_detection() {
 }
 
 bool validates(const std::string& text) {
-  const std::string path = "test_report_out.json";
+  // One file per call and process: ctest runs test cases in parallel.
+  static int calls = 0;
+  const std::string path = "test_report_out_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".json";
   std::ofstream(path) << text;
   const std::string cmd = "/usr/bin/python3 " VECSYM_SOURCE_DIR "/tests/validate_report.py " + path;
   return std::system(cmd.c_str()) == 0;

@@ -456,7 +456,7 @@ TEST_CASE("overflowing numbers: only their subpath is dropped, numbering stays t
   check_bbox(scene.bbox_, 0, 0, 3, 3);
 }
 
-TEST_CASE("-0 and tiny numbers are ordinary coordinates") {
+TEST_CASE("numbers: -0 and tiny numbers are ordinary coordinates") {
   const auto scene = scan_svg("<path d='M -0 -0 L 1e-999 1 L 1 -0'/>");
   REQUIRE(scene.curves_.size() == 1);
   check_bbox(scene.bbox_, 0, 0, 1, 1);
@@ -715,7 +715,7 @@ TEST_CASE("an empty document gives an empty scene") {
 
 // ---------------------------------------------------------------- --id selection
 
-TEST_CASE("--id selects objects and their descendants, with their ancestors' transforms") {
+TEST_CASE("option --id selects objects and their descendants, with their ancestors' transforms") {
   const std::string body =
       "<g id='outer' transform='translate(100 0)'><rect id='a' width='1' height='1'/>"
       "<g id='inner' transform='scale(2)'><rect id='b' width='1' height='1'/><rect id='c' y='5' width='1' "
