@@ -62,15 +62,16 @@ struct ScanOptions {
 };
 
 struct Scene {
-  /// The document scanned. SceneNode::xml_/instance_ point into it; holding it here keeps them
-  /// valid for as long as the Scene lives (Document copies share the parsed tree).
-  Document document_;
   std::vector<SceneCurve> curves_;
   std::vector<SceneNode> nodes_;
   Geom::OptRect bbox_;                             ///< of all curves
   double size_ = 0.0;                              ///< diagonal of bbox_ (report: scene_size)
   std::optional<std::array<double, 4>> viewbox_;   ///< root viewBox [x, y, w, h]
   SkipCounts skipped_;
+  /// The document scanned. SceneNode::xml_/instance_ point into it; holding it here keeps them
+  /// valid for as long as the Scene lives (Document copies share the parsed tree). Last member, so
+  /// that aggregate initialisation of the fields above keeps working.
+  Document document_;
 };
 
 /// Walk the document and collect every drawn curve in root user space.
