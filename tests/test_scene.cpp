@@ -493,6 +493,8 @@ TEST_CASE("use: href and xlink:href, x/y after the use's transform") {
     CHECK(std::string(scene.nodes_[0].xml_.attribute("id").value()) == "r");
     CHECK(std::string(scene.nodes_[0].instance_.attribute("id").value()) == "u");
   }
+  // Whitespace around the reference is ignored.
+  CHECK(scan_svg("<defs><rect id='r' width='1' height='1'/></defs><use href=' #r\n'/>").curves_.size() == 1);
   // href wins over xlink:href (SVG 2).
   const auto both = scan_svg(
       "<defs><rect id='a' width='1' height='1'/><rect id='b' x='5' width='1' height='1'/></defs>"

@@ -380,7 +380,9 @@ class Walker {
   /// `use` (SVG 1.1 §5.6): the referenced element drawn with transform · translate(x, y).
   void expand_use(const Frame& frame, const Affine& to_root, bool visible) {
     const pugi::xml_node use = frame.node_;
-    const std::string_view ref = href(use);
+    std::string_view ref = href(use);
+    while (!ref.empty() && svg::is_wsp(ref.front())) ref.remove_prefix(1);
+    while (!ref.empty() && svg::is_wsp(ref.back())) ref.remove_suffix(1);
     if (ref.size() < 2 || ref[0] != '#') return;  // only same-document references; nothing is fetched
     auto found = ids_.find(std::string(ref.substr(1)));
     if (found == ids_.end()) return;
