@@ -841,3 +841,43 @@ TEST_CASE("mutated documents never crash load or scan") {
   }
   CHECK(loaded > 300);  // the mutations must reach scan, not only the XML parser
 }
+
+TEST_CASE("bounding boxes agree with Inkscape 1.2.2") {
+  // Expected values: `inkscape --query-all tests/data/scene/inkscape_bboxes.svg` (fill only, no
+  // stroke, viewBox = viewport, so Inkscape's visual boxes are the geometric ones). Inkscape draws
+  // rect corners as cubic Béziers, hence the 0.01 margin for u1.
+  const std::string bytes = read_file(std::filesystem::path(VECSYM_TEST_DATA) / "scene/inkscape_bboxes.svg");
+  const Scene scene = scan(test::load_ok(bytes));
+  struct Expected {
+    const char* id;
+    double x, y, w, h;
+  };
+  for (const Expected& e : {Expected{"p1", 50, 49.9917, 320.792, 115.008}, Expected{"u1", 118.762, 89.9956, 65.436, 28.669},
+                            Expected{"u2", 280.806, 62, 32.4937, 16}, Expected{"e1", 150.904, 370.6, 56.795, 27.8268}}) {
+    INFO(e.id);
+    Geom::OptRect box;
+    for (const auto& c : scene.curves_)
+      if (scene.nodes_[c.node_].id_ == e.id) box.unionWith(c.path_.boundsExact());
+    REQUIRE(box);
+    CHECK(box->left() == Approx(e.x).margin(0.01));
+    CHECK(box->top() == Approx(e.y).margin(0.01));
+    CHECK(box->width() == Approx(e.w).margin(0.02));
+    CHECK(box->height() == Approx(e.h).margin(0.02));
+  }
+  // The rect inside the nested svg (no id of its own; Inkscape reports its viewport n1's box).
+  Geom::OptRect nested;
+  for (const auto& c : scene.curves_)
+    if (std::string(scene.nodes_[c.node_].xml_.parent().attribute("id").value()) == "n1")
+      nested.unionWith(c.path_.boundsExact());
+  REQUIRE(nested);
+  CHECK(nested->left() == Approx(105.265).margin(0.01));
+  CHECK(nested->top() == Approx(150).margin(0.01));
+  CHECK(nested->width() == Approx(117.633).margin(0.01));
+  CHECK(nested->height() == Approx(50).margin(0.01));
+  // The whole drawing.
+  REQUIRE(scene.bbox_);
+  CHECK(scene.bbox_->left() == Approx(50).margin(0.01));
+  CHECK(scene.bbox_->top() == Approx(49.9917).margin(0.01));
+  CHECK(scene.bbox_->width() == Approx(320.792).margin(0.01));
+  CHECK(scene.bbox_->height() == Approx(348.436).margin(0.01));
+}
