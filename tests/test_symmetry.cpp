@@ -4,13 +4,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include <2geom/transforms.h>
 
 #include "support/scene_builder.h"
 #include "support/scenes.h"
 #include "vecsym/matching.h"
-#include "vecsym/smooth_path.h"
 #include "vecsym/symmetry.h"
 
 using namespace vecsym;
@@ -108,19 +108,6 @@ void check_exact(const Detection& d, const std::vector<TruthSymmetry>& truth) {
 
 Geom::PathVector motif(const std::string& name, const Affine& pose) {
   return vecsym::testing::motif(name).paths_ * pose;
-}
-
-/// A unique random smooth shape (repeats nowhere), closed or open.
-Geom::PathVector distractor(Rng& rng, Point where, double size) {
-  const int n = rng.integer(4, 7);
-  const bool closed = rng.uniform(0, 1) < 0.6;
-  std::vector<Point> pts;
-  for (int k = 0; k < n; ++k) {
-    const double a = 2 * kPi * (k + rng.uniform(-0.3, 0.3)) / n;
-    const double r = size * rng.uniform(0.4, 1.0);
-    pts.push_back(where + Point(std::cos(a), std::sin(a)) * r);
-  }
-  return Geom::PathVector(catmull_rom_path(pts, closed));
 }
 
 }  // namespace
@@ -245,93 +232,105 @@ TEST_CASE("detection is deterministic", "[symmetry]") {
 
 namespace {
 
-/// Scene `index` of the evaluation set: a 2×2 grid of cells; three hold a group of one motif
-/// (mirrored pair, full ring, row, or scaled copy) in a random pose, one holds a lone
-/// self-symmetric motif; unique distractor shapes are scattered around.
-std::pair<std::vector<Geom::PathVector>, std::vector<TruthSymmetry>> evaluation_scene(int index,
-                                                                                     std::string* names_used = nullptr) {
+/// Scene `index` of the evaluation set, written as SVG by the shared generator: a 2×2 grid of
+/// cells; three hold a group of one motif (mirrored pair, full ring, row, or scaled and turned
+/// copy) in a random pose, one holds a lone self-symmetric motif (heart or arrow); unique
+/// distractor shapes are scattered around. Each group uses its own motif (no symmetries across
+/// groups) and the encodings (paths, transform attributes, subpaths, use, nested groups) rotate.
+GeneratedScene evaluation_scene(int index, std::string* names_used = nullptr) {
+  using vecsym::testing::Encoding;
   Rng rng(1000 + index);
   std::vector<std::string> names = {"leaf", "hook", "drop", "paisley", "wave", "fern", "bolt"};
-  std::vector<Geom::PathVector> shapes;
-  std::vector<TruthSymmetry> truth;
+  const Encoding encodings[] = {Encoding::kPaths, Encoding::kTransformAttr, Encoding::kSubpaths, Encoding::kUse,
+                                Encoding::kNestedGroups};
+  GeneratedScene g;
   const double cell = 500;
   const int lone = rng.integer(0, 3);
   for (int c = 0; c < 4; ++c) {
     const Point mid((c % 2 + 0.5) * cell, (c / 2 + 0.5) * cell);
+    const Encoding encoding = encodings[(index + c) % 5];
     if (c == lone) {
       const bool heart = rng.uniform(0, 1) < 0.5;
       const Affine pose = Geom::Scale(rng.uniform(80, 140)) * Geom::Rotate(rng.uniform(-kPi, kPi)) *
                           Geom::Translate(mid + Point(rng.uniform(-50, 50), rng.uniform(-50, 50)));
-      const vecsym::testing::Motif m = vecsym::testing::motif(heart ? "heart" : "arrow");
-      shapes.push_back(m.paths_ * pose);
-      truth.push_back(reflection_truth(Point(0, 0) * pose,
-                                       (heart ? Point(0, 1) : Point(1, 0)) * pose.withoutTranslation()));
-      shapes.push_back(distractor(rng, mid + Point(rng.uniform(-1, 1) > 0 ? 170 : -170, 170), 50));
+      g.place(vecsym::testing::motif(heart ? "heart" : "arrow"), {pose}, encoding, c);
+      g.symmetries_.push_back(reflection_truth(Point(0, 0) * pose,
+                                               (heart ? Point(0, 1) : Point(1, 0)) * pose.withoutTranslation()));
+      g.distractor(rng, mid + Point(rng.uniform(-1, 1) > 0 ? 170 : -170, 170), 50);
+      if (names_used) *names_used += std::string(heart ? "heart" : "arrow") + " ";
       continue;
     }
     const std::size_t pick = std::size_t(rng.integer(0, int(names.size()) - 1));
     const std::string name = names[pick];
     names.erase(names.begin() + long(pick));
-    if (names_used) *names_used += name + ":" + std::to_string((index + c) % 4) + " ";  // one motif per group: no symmetries across groups
+    const vecsym::testing::Motif m = vecsym::testing::motif(name);
     const int group = (index + c) % 4;
+    if (names_used) *names_used += name + ":" + std::to_string(group) + " ";
     const double spin = rng.uniform(-kPi, kPi);
+    std::vector<Affine> poses;
     if (group == 0) {  // mirrored pair
       const double axis = rng.uniform(0, kPi);
       const Point dir(std::cos(axis), std::sin(axis));
       const double size = rng.uniform(70, 110);
       const Affine pose = Geom::Scale(size) * Geom::Rotate(spin) *
                           Geom::Translate(mid + Geom::rot90(dir) * size * rng.uniform(1.1, 1.6) + dir * rng.uniform(-40, 40));
-      shapes.push_back(motif(name, pose));
-      shapes.push_back(motif(name, pose * about(mid, Geom::Rotate(-axis) * Geom::Scale(1, -1) * Geom::Rotate(axis))));
-      truth.push_back(reflection_truth(mid, dir));
+      poses = {pose, pose * about(mid, Geom::Rotate(-axis) * Geom::Scale(1, -1) * Geom::Rotate(axis))};
+      g.symmetries_.push_back(reflection_truth(mid, dir));
     } else if (group == 1) {  // full ring
       const int n = rng.integer(2, 8);
       const double radius = rng.uniform(150, 190);
       const double size = std::min(100.0, 2 * radius * std::sin(kPi / n) * 0.6);
       const Affine pose = Geom::Scale(size) * Geom::Rotate(spin) * Geom::Translate(mid + Point(0, -radius));
-      for (int k = 0; k < n; ++k) shapes.push_back(motif(name, pose * about(mid, Geom::Rotate(2 * kPi * k / n))));
-      truth.push_back(rotation_truth(mid, n));
+      for (int k = 0; k < n; ++k) poses.push_back(pose * about(mid, Geom::Rotate(2 * kPi * k / n)));
+      g.symmetries_.push_back(rotation_truth(mid, n));
     } else if (group == 2) {  // row
       const int n = rng.integer(2, 4);
       const double size = rng.uniform(60, 80);
       const double dir = rng.uniform(-kPi, kPi);
       const Point v = Point(std::cos(dir), std::sin(dir)) * std::min(rng.uniform(1.8, 2.6) * size, 360.0 / (n - 1));
       const Affine pose = Geom::Scale(size) * Geom::Rotate(spin) * Geom::Translate(mid - v * ((n - 1) / 2.0));
-      for (int k = 0; k < n; ++k) shapes.push_back(motif(name, pose * Geom::Translate(v * k)));
-      truth.push_back(translation_truth(v));
+      for (int k = 0; k < n; ++k) poses.push_back(pose * Geom::Translate(v * k));
+      g.symmetries_.push_back(translation_truth(v));
     } else {  // scaled, turned copy
       const double factor = rng.uniform(1.4, 2.0);
       const double size = rng.uniform(50, 65);
       const Point centre = mid + Point(rng.uniform(-40, 40), rng.uniform(-40, 40));
       const Point at = centre + Point(std::cos(spin), std::sin(spin)) * rng.uniform(1.3, 1.7) * size;
       const Affine pose = Geom::Scale(size) * Geom::Rotate(rng.uniform(-kPi, kPi)) * Geom::Translate(at);
-      shapes.push_back(motif(name, pose));
-      shapes.push_back(motif(name, pose * about(centre, Geom::Rotate(rng.uniform(-kPi, kPi)) * Geom::Scale(factor))));
-      truth.push_back(scaling_truth(centre, factor));
+      poses = {pose, pose * about(centre, Geom::Rotate(rng.uniform(-kPi, kPi)) * Geom::Scale(factor))};
+      g.symmetries_.push_back(scaling_truth(centre, factor));
     }
+    g.place(m, poses, encoding, c);
   }
   // Unrelated shapes in the corners of the canvas, away from the groups.
   for (const Point corner : {Point(40, 40), Point(960, 40), Point(40, 960), Point(960, 960)})
-    shapes.push_back(distractor(rng, corner, 35));
-  return {shapes, truth};
+    g.distractor(rng, corner, 60);
+  return g;
+}
+
+/// Number of evaluation scenes: 40, or VECSYM_EVAL_SCENES (for quicker runs while iterating).
+int evaluation_scene_count() {
+  const char* env = std::getenv("VECSYM_EVAL_SCENES");
+  const int n = env ? std::atoi(env) : 0;
+  return n > 0 ? n : 40;
 }
 
 }  // namespace
 
 TEST_CASE("recall and precision on generated scenes (issue 2)", "[symmetry][evaluation]") {
   vecsym::testing::SymmetryScore total;
-  const int scenes = 40;
+  const int scenes = evaluation_scene_count();
+  DetectOptions options;
+  options.arrangements_ = false;  // symmetries do not depend on the later stages
   for (int index = 0; index < scenes; ++index) {
     std::string names;
-    auto [shapes, truth] = evaluation_scene(index, &names);
-    const Detection d = run(shapes);
-    GeneratedScene g;
-    g.symmetries_ = truth;
+    const GeneratedScene g = evaluation_scene(index, &names);
+    const Detection d = vecsym::testing::run_detect(g.svg(), options);
     const auto score = vecsym::testing::score_symmetries(g, d);
     for (int k = 0; k < 4; ++k)
       if (score.recalled_[k] != score.truth_[k] || score.correct_[k] != score.detected_[k]) {
         std::string expected;
-        for (const TruthSymmetry& t : truth) expected += std::string(" ") + to_string(t.type_);
+        for (const TruthSymmetry& t : g.symmetries_) expected += std::string(" ") + to_string(t.type_);
         int counts[4] = {0, 0, 0, 0};
         for (const Match& m : d.matches_) ++counts[int(m.type_)];
         WARN("scene " << index << " expected" << expected << " (" << names << ") matches " << counts[0] << " "
