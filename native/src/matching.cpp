@@ -59,12 +59,14 @@ class Matcher {
     std::mt19937_64 rng(o_.seed_);
     for (const SampleRun& run : s_.runs_) {
       int skipped = 0;
+      // Short curves (fewer than 2·N_nb samples) have too few sources to spare: never skipped.
+      const bool short_run = run.size() < std::size_t(2 * o_.neighbourhood_);
       for (std::size_t i = run.begin_; i < run.end_; ++i) {
         if (!usable_[i]) continue;
         // Curvature-driven random skipping (§4.3): keep with probability ~ normalised curvature,
         // never more than max_skip_ in a row. Corners are rare and always kept.
         const double r = uniform01(rng);
-        if (!corner_[i] && r > keep_probability(i) && skipped < o_.max_skip_) {
+        if (!short_run && !corner_[i] && r > keep_probability(i) && skipped < o_.max_skip_) {
           ++skipped;
           continue;
         }

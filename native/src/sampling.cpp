@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include <2geom/curve.h>
+#include <2geom/transforms.h>
 
 namespace vecsym {
 namespace {
@@ -364,15 +365,25 @@ bool Samples::point_along(std::size_t i, double offset, Point& out) const {
     return true;
   }
   const double u = (target - s0) / h;
-  // Tangent = −rot90(normal) (normal is left of the tangent).
-  const Point t0 = -Geom::rot90(normal(a)) * h, t1 = -Geom::rot90(normal(b)) * h;
+  // Tangent = −rot90(normal) (normal is left of the tangent). Corner samples carry the bisector
+  // normal; their one-sided tangents are the bisector turned by ∓turn/2 (incoming / outgoing), so
+  // the piece after a corner starts with the outgoing and the piece before one ends with the
+  // incoming tangent. Cusps (turning back) have no usable bisector: interpolate linearly there.
+  constexpr double kCusp = 170.0 * kDegree;
+  const bool cusp = ((flags_[a] & kCornerFlag) && std::abs(turn_[a]) > kCusp) ||
+                    ((flags_[b] & kCornerFlag) && std::abs(turn_[b]) > kCusp);
+  if (cusp) {
+    out = point(a) * (1 - u) + point(b) * u;
+    return true;
+  }
+  Point t0 = -Geom::rot90(normal(a)), t1 = -Geom::rot90(normal(b));
+  if (flags_[a] & kCornerFlag) t0 = t0 * Geom::Rotate(0.5 * turn_[a]);
+  if (flags_[b] & kCornerFlag) t1 = t1 * Geom::Rotate(-0.5 * turn_[b]);
+  t0 *= h;
+  t1 *= h;
   const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u;
   const double h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
-  // Corner samples carry a bisector normal, not a one-sided tangent: interpolate linearly there.
-  if ((flags_[a] | flags_[b]) & kCornerFlag)
-    out = point(a) * (1 - u) + point(b) * u;
-  else
-    out = point(a) * h00 + t0 * h10 + point(b) * h01 + t1 * h11;
+  out = point(a) * h00 + t0 * h10 + point(b) * h01 + t1 * h11;
   return true;
 }
 

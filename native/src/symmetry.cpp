@@ -123,8 +123,9 @@ class Detector {
     tight_ = std::min(eps_, o_.verify_tolerance_ * size_);
     ref_ = scene.bbox_ ? scene.bbox_->midpoint() : Point(0, 0);
     mark_.assign(samples.size(), 0);
-    node_length_.assign(scene.nodes_.size(), 0.0);
-    for (const SampleRun& run : samples.runs_) node_length_[scene.curves_[run.curve_].node_] += run.length_;
+    group_shapes();
+    shape_length_.assign(scene.curves_.size(), 0.0);
+    for (const SampleRun& run : samples.runs_) shape_length_[shape_[run.curve_]] += run.length_;
   }
 
   std::vector<Symmetry> run() {
@@ -150,7 +151,58 @@ class Detector {
   SampleIndex index_;
   double size_ = 1.0, eps_ = 0.01, tight_ = 0.001;
   Point ref_;
-  std::vector<double> node_length_;  ///< sampled arc length per scene node
+  std::vector<std::size_t> shape_;    ///< per scene curve: its shape (a representative curve)
+  std::vector<double> shape_length_;  ///< sampled arc length per shape (indexed by representative)
+
+  /// Shapes: the subpaths of one node whose bounding boxes overlap (transitively, boxes grown by
+  /// d_ε). A leaf's outline and vein are one shape; instances written as subpaths of one path
+  /// lie apart and are separate shapes. Sweep over boxes sorted by x per node (near-linear).
+  void group_shapes() {
+    const std::size_t n = scene_.curves_.size();
+    shape_.resize(n);
+    std::iota(shape_.begin(), shape_.end(), std::size_t{0});
+    std::vector<Geom::Rect> box(n);
+    std::vector<std::size_t> order;
+    for (std::size_t c = 0; c < n; ++c) {
+      const Geom::OptRect b = scene_.curves_[c].path_.boundsFast();
+      if (!b) continue;
+      box[c] = *b;
+      box[c].expandBy(eps_);
+      order.push_back(c);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const std::size_t na = scene_.curves_[a].node_, nb = scene_.curves_[b].node_;
+      return na < nb || (na == nb && box[a].left() < box[b].left());
+    });
+    auto find = [&](std::size_t c) {
+      while (shape_[c] != c) c = shape_[c] = shape_[shape_[c]];
+      return c;
+    };
+    std::vector<std::size_t> active;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const std::size_t c = order[k];
+      if (k > 0 && scene_.curves_[order[k - 1]].node_ != scene_.curves_[c].node_) active.clear();
+      std::size_t keep = 0;
+      for (std::size_t a : active) {
+        if (box[a].right() < box[c].left()) continue;  // passed: no later box reaches it
+        active[keep++] = a;
+        if (box[a].intersects(box[c])) {
+          const std::size_t ra = find(a), rc = find(c);
+          if (ra != rc) shape_[std::max(ra, rc)] = std::min(ra, rc);
+        }
+      }
+      active.resize(keep);
+      active.push_back(c);
+    }
+    for (std::size_t c = 0; c < n; ++c) shape_[c] = find(c);
+    curve_run_.assign(n, -1);
+    for (std::size_t r = 0; r < s_.runs_.size(); ++r) curve_run_[s_.runs_[r].curve_] = long(r);
+    shape_curves_.assign(n, {});
+    for (std::size_t c = 0; c < n; ++c)
+      if (curve_run_[c] >= 0) shape_curves_[shape_[c]].push_back(c);
+  }
+  std::vector<long> curve_run_;                        ///< per scene curve: its sample run or −1
+  std::vector<std::vector<std::size_t>> shape_curves_;  ///< per representative: its curves
   std::vector<std::uint32_t> mark_;  ///< generation marks for "visited"
   std::uint32_t generation_ = 0;
 
@@ -286,6 +338,21 @@ class Detector {
         }
       }
     }
+    // The other subpaths of the shapes reached (a leaf's vein when the seeds lie on its outline)
+    // are part of the same motif: try their samples too.
+    std::vector<std::size_t> shapes;
+    for (std::uint32_t i : a) shapes.push_back(shape_[curve_of(i)]);
+    std::sort(shapes.begin(), shapes.end());
+    shapes.erase(std::unique(shapes.begin(), shapes.end()), shapes.end());
+    for (std::size_t shape : shapes)
+      for (std::size_t curve : shape_curves_[shape]) {
+        const SampleRun& run = s_.runs_[std::size_t(curve_run_[curve])];
+        for (std::size_t i = run.begin_; i < run.end_; ++i) {
+          if (mark_[i] == generation_) continue;
+          mark_[i] = generation_;
+          visit(i);
+        }
+      }
   }
 
   /// Refit T of the candidate's type to the patch correspondences (sample ↦ foot point).
@@ -332,8 +399,14 @@ class Detector {
     Affine t = transform_of(c.params_, ref_);
     std::vector<std::uint32_t> a, b;
     std::vector<Point> foot;
-    // Two rounds at d_ε from the mode, two at the tight tolerance from the refitted transform.
-    for (double tol : {eps_, eps_, tight_, tight_}) {
+    // Two rounds at d_ε from the mode, then the tolerance shrinks by thirds to the tight one (a
+    // refit from loose correspondences can be off by more than the tight tolerance), and one
+    // more round there.
+    std::vector<double> schedule = {eps_, eps_};
+    for (double tol = eps_ / 3; tol > tight_; tol /= 3) schedule.push_back(tol);
+    schedule.push_back(tight_);
+    schedule.push_back(tight_);
+    for (double tol : schedule) {
       grow(t, tol, c.seeds_, a, b, foot);
       if (a.size() < 3) return false;
       t = refit(type, a, foot, t);
@@ -347,27 +420,29 @@ class Detector {
     return score(c);
   }
 
-  /// Score (§4.3 verification): how completely the patches cover the curves they touch, the
-  /// mean of both sides' covered fractions of arc length (side b measured through the map, so a
-  /// scaled copy counts its full length).
+  /// Score (§4.3 verification): how completely the patches cover the shapes they touch (see
+  /// group_shapes), the mean of both sides' covered fractions of arc length (side b measured
+  /// through the map, so a scaled copy counts its full length). Per shape, not per node:
+  /// instances written as subpaths of one path still count in full, while a single stroke of a
+  /// motif that happens to be symmetric does not make the motif symmetric.
   bool score(Candidate& c) {
     const double scale = similarity_scale(c.transform_);
     double length_a = 0.0, moved = 0.0;
-    std::vector<std::size_t> nodes_a, nodes_b;
+    std::vector<std::size_t> curves_a, curves_b;
     for (std::size_t k = 0; k < c.a_.size(); ++k) {
       length_a += s_.weight_[c.a_[k]];
       moved += s_.weight_[c.a_[k]] * Geom::L2(s_.point(c.a_[k]) * c.transform_ - s_.point(c.a_[k]));
-      nodes_a.push_back(node_of(c.a_[k]));
-      nodes_b.push_back(node_of(c.b_[k]));
+      curves_a.push_back(shape_[curve_of(c.a_[k])]);
+      curves_b.push_back(shape_[curve_of(c.b_[k])]);
     }
-    auto total = [&](std::vector<std::size_t>& nodes) {
-      std::sort(nodes.begin(), nodes.end());
-      nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    auto total = [&](std::vector<std::size_t>& curves) {
+      std::sort(curves.begin(), curves.end());
+      curves.erase(std::unique(curves.begin(), curves.end()), curves.end());
       double sum = 0.0;
-      for (std::size_t n : nodes) sum += node_length_[n];
+      for (std::size_t n : curves) sum += shape_length_[n];
       return sum;
     };
-    const double total_a = total(nodes_a), total_b = total(nodes_b);
+    const double total_a = total(curves_a), total_b = total(curves_b);
     if (!(total_a > 0) || !(total_b > 0) || !(length_a > 0)) return false;
     c.length_ = length_a;
     c.score_ = 0.5 * (std::min(1.0, length_a / total_a) + std::min(1.0, scale * length_a / total_b));
@@ -377,7 +452,7 @@ class Detector {
     return c.length_ >= o_.min_support_length_ * size_ && c.score_ >= o_.min_score_;
   }
 
-  std::size_t node_of(std::uint32_t i) const { return scene_.curves_[s_.runs_[s_.run_[i]].curve_].node_; }
+  std::size_t curve_of(std::uint32_t i) const { return s_.runs_[s_.run_[i]].curve_; }
 
   double strength(const Candidate& c) const { return c.length_ * c.score_; }
 

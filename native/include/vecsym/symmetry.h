@@ -39,16 +39,18 @@ struct SymmetryOptions {
   /// d_ε of the verification (patch growing): a mapped sample must land this close to a sample
   /// of the art, as a fraction of scene size (paper §4.3: 1/100).
   double distance_tolerance_ = 0.01;
-  /// Final verification tolerance, a fraction of scene size (default 0.001): after the transform
-  /// is refitted to its patches, mapped samples must land this close to the curves of the art.
-  /// Exact repeats do; look-alikes within d_ε (a nearly symmetric leaf) do not.
-  double verify_tolerance_ = 0.001;
+  /// Final verification tolerance, a fraction of scene size (default 0.0002): after the
+  /// transform is refitted to its patches, mapped samples must land this close to the curves of
+  /// the art. Exact repeats do (the Hermite interpolant between samples is far more accurate);
+  /// look-alikes within d_ε (a nearly symmetric leaf, off by a few tenths of a percent) do not.
+  double verify_tolerance_ = 0.0002;
   /// Mean-shift bandwidths. Positions as fractions of scene size, angles in degrees.
   double bandwidth_position_ = 0.02;
   double bandwidth_angle_ = 3.0;
   double bandwidth_log_scale_ = 0.05;
-  /// Clusters with fewer matches are dropped (default 4).
-  int min_cluster_size_ = 4;
+  /// Clusters with matches from fewer distinct source samples are dropped (default 3; a short
+  /// scaled stroke yields only a few, and verification guards the rest).
+  int min_cluster_size_ = 3;
   /// Verified patches must cover at least this much arc length, as a fraction of scene size
   /// (default 0.05).
   double min_support_length_ = 0.05;
