@@ -102,6 +102,16 @@ bool pairs_straddle_path(const std::vector<Item>& phantoms, const Chain& chain, 
 
 }  // namespace
 
+double element_size(const Elements& elements, std::size_t e) {
+  const Element& el = elements.elements_[e];
+  const ElementClass& cls = elements.classes_[el.class_];
+  return elements.elements_[cls.prototype_].length_ * el.frame_.scale_;
+}
+
+Item element_item(const Elements& elements, std::size_t e) {
+  return {elements.elements_[e].centroid_, element_size(elements, e), {e}};
+}
+
 std::vector<Item> arrangement_items(const Arrangement& arrangement, const Elements& elements) {
   std::vector<Item> items;
   if (arrangement.mirrored_) {
@@ -111,7 +121,7 @@ std::vector<Item> arrangement_items(const Arrangement& arrangement, const Elemen
     }
   } else {
     for (std::size_t e : arrangement.elements_)
-      items.push_back({elements.elements_[e].centroid_, elements.elements_[e].length_, {e}});
+      items.push_back(element_item(elements, e));
   }
   return items;
 }
@@ -187,7 +197,7 @@ std::vector<Arrangement> find_arrangements(const Elements& elements, const Arran
     }
     std::vector<Item> singles;
     for (std::size_t e : element_class.elements_)
-      if (!consumed[e]) singles.push_back({elements.elements_[e].centroid_, elements.elements_[e].length_, {e}});
+      if (!consumed[e]) singles.push_back(element_item(elements, e));
     for (const Chain& chain : find_chains(singles, options)) take(singles, chain);
   }
   for (std::size_t k = 0; k < found.size(); ++k) found[k].id_ = "a" + std::to_string(k + 1);

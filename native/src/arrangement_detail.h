@@ -19,6 +19,13 @@ struct Item {
   std::vector<std::size_t> elements_;  ///< one element, or the pair (a, b) of a phantom
 };
 
+/// §4.6 size of an element: the length of its curves, taken as the prototype's length times the
+/// frame's scale (the fitted scale is steadier than a measured length when an element's ends
+/// were matched short).
+double element_size(const Elements& elements, std::size_t e);
+/// The item of one element.
+Item element_item(const Elements& elements, std::size_t e);
+
 /// A candidate pair of items (a_ < b_) at centroid distance distance_.
 struct Pair {
   std::uint32_t a_ = 0, b_ = 0;

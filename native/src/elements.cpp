@@ -35,6 +35,11 @@ constexpr double kCorrespondShare = 0.8;
 constexpr int kRefits = 2;
 /// Relative tolerance on an element pair's length ratio against the transform's scale.
 constexpr double kLengthTolerance = 0.15;
+/// Elements whose fitted scale differs from the prototype's by more than this take their scale
+/// from the ratio of curve lengths.
+constexpr double kScaledClass = 0.02;
+/// Iterations of the closest-point refit of a correspondence.
+constexpr int kRefitRounds = 3;
 /// Factor on a mirrored correspondence's misfit when ranked against rigid ones.
 constexpr double kMirrorBias = 1.5;
 /// Failed growths tried from one sample at most (later matches of it are skipped).
@@ -141,7 +146,7 @@ class ElementFinder {
   }
 
   /// The samples of a run spanned by `hits` on it: the shortest (cyclic, when closed) stretch
-  /// holding all of them.
+  /// holding all of them, or the whole run when that is most of it.
   SampleSet span(std::uint32_t run_index, std::vector<std::uint32_t> hits) const {
     const SampleRun& run = s_.runs_[run_index];
     std::vector<std::size_t> pos;
@@ -157,6 +162,10 @@ class ElementFinder {
       last = pos[(at + pos.size() - 1) % pos.size()];
     }
     SampleSet out;
+    // Most of a curve is the whole curve: a rough scale in the match (a ratio of curvatures,
+    // §4.3) leaves the ends of a scaled partner unmatched.
+    const std::size_t covered = (last + run.size() - first) % run.size() + 1;
+    if (3 * covered >= 2 * run.size()) first = 0, last = run.size() - 1;
     for (std::size_t p = first;; p = (p + 1) % run.size()) {
       out.push_back(std::uint32_t(run.begin_ + p));
       if (p == last) break;
@@ -316,25 +325,53 @@ class ElementFinder {
   /// Least-squares refit of a correspondence's transform on the samples it carries, and how
   /// badly it fits: rms residual plus the tolerance times the share of samples it misses.
   std::pair<Affine, double> refit(const Link& link) const {
-    std::vector<Point> from, to;
-    for (std::uint32_t k : sets_[link.a_]) {
-      std::uint32_t hit = 0;
-      Point foot;
-      if (index_.maps_onto(k, link.t_, tol_, hit, foot)) {
-        from.push_back(s_.point(k));
-        to.push_back(foot);
-      }
+    Affine t = link.t_;
+    if (is_scaled(t)) {
+      // A match's scale comes from a ratio of curvatures (§4.3) and is rough; the lengths of the
+      // two elements give it better. Start from that scale, the match's rotation, and the map
+      // of centroid onto centroid.
+      const double s = length_of(sets_[link.b_]) / std::max(length_of(sets_[link.a_]), 1e-300);
+      Affine linear = t.withoutTranslation();
+      linear *= Geom::Scale(s / similarity_scale(t));
+      const Point ca = centroid_of(sets_[link.a_]), cb = centroid_of(sets_[link.b_]);
+      t = Geom::Translate(-ca) * linear * Geom::Translate(cb);
     }
-    const TransformFit fit = fit_similarity(from, to, is_mirrored(link.t_), is_scaled(link.t_));
-    const double missed = 1.0 - double(from.size()) / double(std::max<std::size_t>(sets_[link.a_].size(), 1));
-    if (!fit.ok_) return {link.t_, tol_ * (1.0 + missed)};
-    return {fit.transform_, fit.rms_ + tol_ * missed};
+    std::size_t used = 0;
+    double rms = tol_;
+    for (int round = 0; round < kRefitRounds; ++round) {
+      std::vector<Point> from, to;
+      for (std::uint32_t k : sets_[link.a_]) {
+        std::uint32_t hit = 0;
+        Point foot;
+        if (index_.maps_onto(k, t, tol_, hit, foot)) {
+          from.push_back(s_.point(k));
+          to.push_back(foot);
+        }
+      }
+      const TransformFit fit = fit_similarity(from, to, is_mirrored(t), is_scaled(link.t_));
+      if (!fit.ok_) break;
+      t = fit.transform_;
+      used = from.size();
+      rms = fit.rms_;
+    }
+    const double missed = 1.0 - double(used) / double(std::max<std::size_t>(sets_[link.a_].size(), 1));
+    return {t, rms + tol_ * missed};
+  }
+
+  Point centroid_of(const SampleSet& set) const {
+    Point c(0, 0);
+    double w = 0.0;
+    for (std::uint32_t k : set) {
+      c += s_.weight_[k] * s_.point(k);
+      w += s_.weight_[k];
+    }
+    return w > 0 ? c / w : s_.point(set.front());
   }
 
   Element describe(const SampleSet& set) const {
     Element e;
     double wsum = 0.0;
-    Point c(0, 0), nsum(0, 0);
+    Point nsum(0, 0);
     e.signature_min_ = std::numeric_limits<double>::infinity();
     e.signature_max_ = -std::numeric_limits<double>::infinity();
     Geom::Rect box(s_.point(set.front()), s_.point(set.front()));
@@ -342,7 +379,6 @@ class ElementFinder {
     std::map<std::uint32_t, std::size_t> per_run;
     for (std::uint32_t k : set) {
       const double w = s_.weight_[k];
-      c += w * s_.point(k);  // Eq. 4
       wsum += w;
       nsum += s_.normal(k);
       e.signature_min_ = std::min(e.signature_min_, s_.curvature_[k]);
@@ -352,7 +388,7 @@ class ElementFinder {
       sources[curve.node_].insert(curve.subpath_);
       ++per_run[s_.run_[k]];
     }
-    e.centroid_ = wsum > 0 ? c / wsum : s_.point(set.front());
+    e.centroid_ = centroid_of(set);  // Eq. 4
     e.length_ = wsum;
     e.normal_sum_ = nsum;
     e.bbox_ = box;
@@ -443,8 +479,16 @@ class ElementFinder {
       }
       std::sort(cls.elements_.begin(), cls.elements_.end());
       for (std::size_t e : cls.elements_) {
-        out.elements_[e].class_ = out.classes_.size();
-        out.elements_[e].frame_ = frame_from_affine(out.elements_[e].from_prototype_);
+        Element& el = out.elements_[e];
+        el.class_ = out.classes_.size();
+        // Scales composed along the correspondences drift (closest-point fits slide along the
+        // curves); the ratio of curve lengths is the element's scale (§4.6 "size of the elements").
+        const double by_length = el.length_ / std::max(out.elements_[proto].length_, 1e-300);
+        const double fitted = similarity_scale(el.from_prototype_);
+        if (std::abs(std::log(fitted)) > std::log1p(kScaledClass) && fitted > 0)
+          el.from_prototype_ = el.from_prototype_ * Geom::Translate(-el.centroid_) *
+                               Geom::Scale(by_length / fitted) * Geom::Translate(el.centroid_);
+        el.frame_ = frame_from_affine(el.from_prototype_);
       }
       out.classes_.push_back(std::move(cls));
     }

@@ -11,7 +11,7 @@ std::vector<Item> mirrored_phantoms(const Elements& elements, const ElementClass
   const auto& members = element_class.elements_;
   std::vector<Item> singles;
   for (std::size_t e : members)
-    singles.push_back({elements.elements_[e].centroid_, elements.elements_[e].length_, {e}});
+    singles.push_back(element_item(elements, e));
   std::vector<Pair> pairs = candidate_pairs(singles, neighbours);
   std::stable_sort(pairs.begin(), pairs.end(),
                    [](const Pair& x, const Pair& y) { return x.distance_ < y.distance_; });
@@ -35,7 +35,7 @@ std::vector<Item> mirrored_phantoms(const Elements& elements, const ElementClass
     if (used[p.a_] || used[p.b_]) continue;
     const Element& a = elements.elements_[members[p.a_]];
     const Element& b = elements.elements_[members[p.b_]];
-    if (std::abs(std::log(std::max(a.length_, 1e-300) / std::max(b.length_, 1e-300))) > max_size_jump)
+    if (std::abs(std::log(singles[p.a_].size_ / std::max(singles[p.b_].size_, 1e-300))) > max_size_jump)
       continue;
     const auto t = reflection(a, b);
     if (!t) continue;

@@ -1,0 +1,195 @@
+// Arrangements end to end (issue 3, "Done when"): generated SVG scenes with ground truth through
+// the whole pipeline (vecsym::detect). Per category at least 90% of the true arrangements are
+// recovered, at most one false arrangement per ten scenes, element centroids within 1% of the
+// scene size. Prints the table.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <map>
+
+#include "support/scenes.h"
+
+using namespace vecsym;
+using namespace vecsym::testing;
+
+namespace {
+
+constexpr int kScenes = 10;  // per category
+
+const std::vector<Encoding> kEncodings = {Encoding::kPaths, Encoding::kSubpaths, Encoding::kUse,
+                                          Encoding::kNestedGroups, Encoding::kTransformAttr};
+
+/// Motifs that no rotation maps onto their mirror image (mirrored pairs must be told apart).
+std::string pick_motif(Rng& rng) {
+  const std::vector<std::string> names = {"leaf", "hook", "drop", "paisley"};
+  return names[std::size_t(rng.integer(0, int(names.size()) - 1))];
+}
+
+/// Scene content common to every category: 0.3% control-point jitter, two distractors.
+void finish(GeneratedScene& g, Rng& rng) {
+  g.distractor(rng, Point(rng.uniform(80, 200), rng.uniform(80, 200)), 70);
+  g.distractor(rng, Point(rng.uniform(800, 920), rng.uniform(800, 920)), 70);
+}
+
+using Maker = std::function<void(GeneratedScene&, Rng&, Encoding)>;
+
+void place_row(GeneratedScene& g, Rng& rng, Encoding enc, const std::string& category) {
+  const double angle = rng.uniform(-kPi, kPi);
+  const int n = rng.integer(5, 9);
+  const double spacing = rng.uniform(80, 110);
+  const Point dir(std::cos(angle), std::sin(angle));
+  GuideCurve line = line_curve(Point(500, 500) - 0.5 * n * spacing * dir, Point(500, 500) + 0.5 * n * spacing * dir);
+  auto ids = g.place(motif(pick_motif(rng)), along(line, n, 0.5 * spacing, spacing, 50, 0.0), enc, 0);
+  g.arrangements_.push_back({category, ids, false, false});
+}
+
+void place_curve(GeneratedScene& g, Rng& rng, Encoding enc, const std::string& category,
+                 const GuideCurve& curve) {
+  const double spacing = rng.uniform(85, 110);
+  const int n = std::min(int(curve.length() / spacing) - 1, 10);
+  auto ids = g.place(motif(pick_motif(rng)),
+                     along(curve, n, 0.5 * (curve.length() - (n - 1) * spacing), spacing, 45, 0.0), enc, 0);
+  g.arrangements_.push_back({category, ids, false, false});
+}
+
+const std::map<std::string, Maker>& makers() {
+  static const std::map<std::string, Maker> m = {
+      {"row", [](GeneratedScene& g, Rng& r, Encoding e) { place_row(g, r, e, "row"); }},
+      {"ring",
+       [](GeneratedScene& g, Rng& r, Encoding e) {
+         const int n = r.integer(5, 16);
+         const double radius = std::max(150.0, n * 85.0 / (2 * kPi));
+         GuideCurve c = circle_curve(Point(500, 500), radius, r.uniform(0, 2 * kPi));
+         auto ids = g.place(motif(pick_motif(r)), along(c, n, 0.0, c.length() / n, 45, 0.0), e, 0);
+         g.arrangements_.push_back({"ring", ids, true, false});
+       }},
+      {"s-curve",
+       [](GeneratedScene& g, Rng& r, Encoding e) {
+         place_curve(g, r, e, "s-curve", s_curve(Point(150, 500), 750, r.uniform(100, 180), r.uniform(-0.5, 0.5)));
+       }},
+      {"sine",
+       [](GeneratedScene& g, Rng& r, Encoding e) {
+         place_curve(g, r, e, "sine", sine_curve(Point(100, 500), 800, r.uniform(60, 100), 1.0, r.uniform(-0.3, 0.3)));
+       }},
+      {"spiral",
+       [](GeneratedScene& g, Rng& r, Encoding e) {
+         place_curve(g, r, e, "spiral", spiral_curve(Point(500, 500), r.uniform(150, 200), r.uniform(330, 400), 0.6));
+       }},
+      {"mirrored-stem",
+       [](GeneratedScene& g, Rng& r, Encoding e) {
+         GuideCurve stem = s_curve(Point(150, 500), 750, r.uniform(80, 150), r.uniform(-0.5, 0.5));
+         if (r.integer(0, 1)) g.add_path(stem.as_path());  // with and without the stem drawn
+         const int n = r.integer(4, 7);
+         const double spacing = stem.length() / (n + 1);
+         const Motif m = motif(pick_motif(r));
+         auto left = g.place(m, along(stem, n, spacing, spacing, 45, 30.0), e, 0);
+         auto right = g.place(m, along(stem, n, spacing, spacing, 45, 30.0, 1.0, false, true), e, 0);
+         std::vector<int> ids;
+         for (int k = 0; k < n; ++k) {
+           ids.push_back(left[std::size_t(k)]);
+           ids.push_back(right[std::size_t(k)]);
+         }
+         g.arrangements_.push_back({"mirrored-stem", ids, false, true});
+       }},
+      {"scaled-constant",
+       [](GeneratedScene& g, Rng& r, Encoding e) {
+         GuideCurve c = s_curve(Point(120, 500), 780, r.uniform(60, 120), r.uniform(-0.5, 0.5));
+         auto ids = g.place(motif(pick_motif(r)), along(c, 7, 40, 110, 30, 0.0, r.uniform(1.08, 1.14)), e, 0);
+         g.arrangements_.push_back({"scaled-constant", ids, false, false});
+       }},
+      {"scaled-proportional",
+       [](GeneratedScene& g, Rng& r, Encoding e) {
+         GuideCurve c = s_curve(Point(120, 500), 780, r.uniform(60, 120), r.uniform(-0.5, 0.5));
+         auto ids = g.place(motif(pick_motif(r)), along(c, 7, 40, 70, 30, 0.0, r.uniform(1.12, 1.18), true), e, 0);
+         g.arrangements_.push_back({"scaled-proportional", ids, false, false});
+       }},
+      {"parallel-rows",
+       [](GeneratedScene& g, Rng& r, Encoding e) {
+         const double angle = r.uniform(-kPi, kPi), spacing = r.uniform(85, 105);
+         const Point u(std::cos(angle), std::sin(angle)), v(-u.y(), u.x());
+         const int n = r.integer(5, 7);
+         const Motif m = motif(pick_motif(r));
+         const double gap = r.uniform(0.9, 1.1) * spacing, shift = r.uniform(0.0, 0.3) * spacing;
+         for (int row = 0; row < 2; ++row) {
+           const Point a = Point(500, 500) - 0.5 * n * spacing * u + (row ? gap * 0.5 : -gap * 0.5) * v + (row ? shift : 0.0) * u;
+           GuideCurve line = line_curve(a, a + n * spacing * u);
+           auto ids = g.place(m, along(line, n, 0.5 * spacing, spacing, 45, 0.0), e, row);
+           g.arrangements_.push_back({"parallel-rows", ids, false, false});
+         }
+       }},
+  };
+  return m;
+}
+
+/// What a failing scene looked like (set VECSYM_DUMP=1).
+void dump(const std::string& category, int seed, const GeneratedScene& g, const Detection& d) {
+  std::printf("-- %s %d: %zu elements in %zu classes\n", category.c_str(), seed, d.elements_.elements_.size(),
+              d.elements_.classes_.size());
+  for (const TruthArrangement& t : g.arrangements_) {
+    std::printf("  truth:");
+    for (int e : t.elements_)
+      std::printf(" (%.0f,%.0f)", g.elements_[std::size_t(e)].centroid_.x(), g.elements_[std::size_t(e)].centroid_.y());
+    std::printf("\n");
+  }
+  for (std::size_t k = 0; k < d.elements_.elements_.size(); ++k) {
+    const Element& e = d.elements_.elements_[k];
+    std::printf("  e%zu c%zu (%.0f,%.0f) len %.1f scale %.3f mirrored %d\n", k, e.class_, e.centroid_.x(),
+                e.centroid_.y(), e.length_, e.frame_.scale_, int(e.frame_.mirrored_));
+  }
+  for (const Arrangement& a : d.arrangements_) {
+    std::printf("  %s %s mirrored %d rule %s:", a.id_.c_str(), to_string(a.kind_), int(a.mirrored_), to_string(a.rule_));
+    for (std::size_t e : a.elements_) std::printf(" e%zu", e);
+    std::printf("\n");
+  }
+}
+
+}  // namespace
+
+TEST_CASE("arrangements end to end on generated scenes") {
+  struct Tally {
+    int scenes = 0, truth = 0, recovered = 0, false_ = 0;
+    double worst = 0.0;
+  };
+  std::map<std::string, Tally> tally;
+  int scenes = 0, false_total = 0;
+  double worst = 0.0;
+  for (const auto& [category, make] : makers()) {
+    for (int s = 0; s < kScenes; ++s) {
+      Rng rng(std::uint64_t(1000 + s) * 31 + std::hash<std::string>{}(category) % 1000);
+      GeneratedScene g;
+      g.jitter_ = 0.003;
+      g.jitter_seed_ = std::uint64_t(s + 1);
+      make(g, rng, kEncodings[std::size_t(s) % kEncodings.size()]);
+      finish(g, rng);
+      const Detection d = run_detect(g.svg());
+      const ArrangementScore score = score_arrangements(g, d);
+      if (std::getenv("VECSYM_DUMP") && (score.recovered_ < score.truth_ || score.false_ > 0))
+        dump(category, s, g, d);
+      Tally& t = tally[category];
+      ++t.scenes;
+      t.truth += score.truth_;
+      t.recovered += score.recovered_;
+      t.false_ += score.false_;
+      t.worst = std::max(t.worst, score.worst_centroid_error_);
+      ++scenes;
+      false_total += score.false_;
+      worst = std::max(worst, score.worst_centroid_error_);
+    }
+  }
+  std::printf("arrangements end to end (%d scenes per category, encodings rotate, jitter 0.3%%, 2 distractors)\n",
+              kScenes);
+  std::printf("category              truth  recovered  false  worst centroid/scene\n");
+  for (const auto& [category, t] : tally)
+    std::printf("%-20s %6d %8.1f%% %6d %10.4f\n", category.c_str(), t.truth,
+                t.truth ? 100.0 * t.recovered / t.truth : 100.0, t.false_, t.worst);
+  std::printf("false arrangements per 10 scenes: %.2f; worst centroid error %.4f of scene size\n",
+              10.0 * false_total / scenes, worst);
+  for (const auto& [category, t] : tally) {
+    INFO(category);
+    CHECK(t.recovered >= 0.9 * t.truth);
+  }
+  CHECK(false_total * 10 <= scenes);
+  CHECK(worst <= 0.01);
+}
