@@ -26,8 +26,10 @@ using BBox = bg::model::box<BPoint>;
 
 /// Consecutive samples that may fail the Eq. 3 test inside a run (noise, jitter) before it ends.
 constexpr int kMaxGap = 2;
+/// A further curve joins an element when it lies in the element's box grown by this share.
+constexpr double kInsideMargin = 0.1;
 /// Share of a further curve's samples that must map for the curve to join the element.
-constexpr double kWholeCurveShare = 0.9;
+constexpr double kWholeCurveShare = 0.7;
 /// Share of an element's samples that must map for an element pair to correspond.
 constexpr double kCorrespondShare = 0.8;
 
@@ -185,12 +187,19 @@ class ElementFinder {
     std::vector<std::uint32_t> runs;
     for (const auto& h : hits) runs.push_back(h.second);
     std::sort(runs.begin(), runs.end());
+    // Only curves inside the element's box join it (veins inside an outline), not a neighbour
+    // that happens to repeat with it.
+    Geom::Rect inside = b;
+    inside.expandBy(kInsideMargin * std::max(b.width(), b.height()));
     std::set<std::uint32_t> taken_runs;
     for (std::uint32_t k : p) taken_runs.insert(s_.run_[k]);
     for (std::uint32_t k : q) taken_runs.insert(s_.run_[k]);
     for (std::uint32_t r : runs) {
       if (taken_runs.count(r)) continue;
       const SampleRun& run = s_.runs_[r];
+      bool contained = true;
+      for (std::size_t k = run.begin_; k < run.end_ && contained; ++k) contained = inside.contains(s_.point(k));
+      if (!contained) continue;
       std::map<std::uint32_t, std::vector<std::uint32_t>> targets;  // image run -> hits
       std::size_t mapped = 0;
       bool ok = true;

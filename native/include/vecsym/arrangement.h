@@ -50,7 +50,7 @@ struct ArrangementOptions {
   double max_turn_deg_ = 80.0;
   /// Largest change of the turn (degrees) between consecutive steps: paths bend steadily; an end
   /// that breaks off more sharply is a stray and is cut off (default 45).
-  double max_turn_change_deg_ = 45.0;
+  double max_turn_change_deg_ = 60.0;
   /// Centroids paired with each centroid: its nearest neighbours of the same class (default 10).
   /// The base spacing is among the first few; farther pairs would be redundant chords (§4.4).
   int neighbours_ = 10;
