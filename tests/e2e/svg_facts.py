@@ -3,7 +3,8 @@
 
     svg_facts.py FILE              facts: overlays, element/arrangement groups, labels, nesting, ids
     svg_facts.py --canonical FILE  canonical XML (C14N 2.0, whitespace between elements stripped,
-                                   comments kept, unused namespace declarations dropped)
+                                   comments kept, unused namespace declarations dropped), without
+                                   Inkscape's per-session state (sodipodi:namedview, sodipodi:docname)
     svg_facts.py --hide-overlay IN OUT   copy IN with the overlay layer set to display:none
 """
 import sys
@@ -59,8 +60,15 @@ def facts(path):
 
 
 def canonical(path):
-    with open(path, "rb") as f:
-        data = f.read().decode("utf-8")
+    parser = ET.XMLParser(target=ET.TreeBuilder(insert_comments=True))
+    tree = ET.parse(path, parser)
+    root = tree.getroot()
+    root.attrib.pop(q(SODIPODI, "docname"), None)
+    for p in list(root.iter()):
+        for c in list(p):
+            if c.tag == q(SODIPODI, "namedview"):
+                p.remove(c)
+    data = ET.tostring(root, encoding="unicode")
     sys.stdout.write(ET.canonicalize(data, strip_text=True, with_comments=True))
 
 
