@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Regenerates the README's before/after pictures of Edit and Brush (issue 6) from the example
+# drawing: bash tests/data/readme/make.sh BUILD/vecsym
+set -euo pipefail
+V=$1
+here=$(cd "$(dirname "$0")" && pwd)
+src=$here/../../..
+tmp=$(mktemp -d)
+facts="python3 $src/tests/e2e/svg_facts.py"
+# Edit: the wreath and the row of drops, spacing × 0.8 and scale 1.08 per step from leaf1 / drop1.
+"$V" detect "$src/tests/data/examples/leaves.svg" > "$tmp/detected.svg"
+"$V" edit --id=leaf1 --id=drop1 --spacing=0.8 --scale=1.08 "$tmp/detected.svg" > "$tmp/edited.svg"
+# Brush: leaf1's arrangement rule along a drawn stroke.
+sed 's#</svg>#  <path id="stroke" style="fill:none;stroke:\#999;stroke-width:2" d="M 440 560 C 520 420 640 640 780 470"/>\n</svg>#' \
+  "$src/tests/data/examples/leaves.svg" > "$tmp/stroke.svg"
+"$V" detect "$tmp/stroke.svg" > "$tmp/stroke_detected.svg"
+"$V" brush --id=leaf1 --id=stroke "$tmp/stroke_detected.svg" > "$tmp/brushed.svg"
+for pair in detected:edit_before edited:edit_after stroke_detected:brush_before brushed:brush_after; do
+  $facts --hide-overlay "$tmp/${pair%%:*}.svg" "$tmp/hidden.svg"
+  rsvg-convert -b white -w 800 -o "$here/${pair#*:}.png" "$tmp/hidden.svg"
+done
+rm -rf "$tmp"
