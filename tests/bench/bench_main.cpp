@@ -40,6 +40,11 @@ constexpr Drawing kDrawings[] = {
     {"geometric tiles", "decorations/motivo_geometrico_archit_01.svg"},
 };
 constexpr const char* kWreath = "wreath";
+/// The floor: a one-line drawing, so that what every run pays (exec, dynamic loading of lib2geom
+/// and its dependencies, exit) shows on its own row.
+constexpr const char* kFloorLabel = "floor: one line";
+constexpr const char* kFloorSvg =
+    "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\"><path d=\"M 10 10 L 90 90\"/></svg>\n";
 
 const std::vector<int> kDefaultSizes = {10, 30, 100, 300, 1000, 3000};
 constexpr int kQuickMaxSize = 100;
@@ -321,6 +326,11 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   std::vector<std::string> notes;
   if (!inkex_note.empty()) notes.push_back(inkex_note);
+  {
+    const fs::path floor_path = fs::path(work_dir) / "floor.svg";
+    std::ofstream(floor_path) << kFloorSvg;
+    rows.push_back({{kFloorLabel, "drawing", floor_path.string(), 0, {}}, {}});
+  }
   if (!no_drawings)
     for (const Drawing& d : kDrawings) {
       const fs::path path = fs::path(drawings_dir) / d.path_;
