@@ -93,7 +93,7 @@ std::string count(const CaseResult& r, const char* key) {
 
 void print_main_table(const std::vector<Row>& rows, bool inkex) {
   std::vector<std::string> headers = {"case", "KB", "N", "curves", "samples", "matches", "median ms", "min",
-                                      "max", "runs", "RSS MB"};
+                                      "max", "runs", "CPU ms", "RSS MB"};
   if (inkex) headers.insert(headers.end(), {"inkex ms", "inkex min", "inkex/vecsym"});
   Table t(headers);
   for (const Row& row : rows) {
@@ -101,14 +101,14 @@ void print_main_table(const std::vector<Row>& rows, bool inkex) {
     std::vector<std::string> cells = {row.case_.name_, fixed(r.file_kb_, 0),
                                       row.case_.n_ ? std::to_string(row.case_.n_) : "-"};
     if (row.skipped_) {
-      cells.push_back("skipped: a smaller N of this series timed out");
+      cells.push_back("skipped");
       t.add(cells);
       continue;
     }
     cells.insert(cells.end(), {count(r, "curves"), count(r, "samples"), count(r, "matches"),
                                ms(r.wall_ms_, &Summary::median_), ms(r.wall_ms_, &Summary::min_),
                                ms(r.wall_ms_, &Summary::max_), std::to_string(r.wall_ms_.count_),
-                               r.wall_ms_.count_ ? fixed(r.max_rss_mb_, 1) : "-"});
+                               ms(r.cpu_ms_, &Summary::median_), r.wall_ms_.count_ ? fixed(r.max_rss_mb_, 1) : "-"});
     if (inkex) {
       if (r.inkex_ms_) {
         cells.insert(cells.end(), {ms(*r.inkex_ms_, &Summary::median_), ms(*r.inkex_ms_, &Summary::min_)});
@@ -366,6 +366,7 @@ int main(int argc, char** argv) {
     std::cerr << "[" << i + 1 << "/" << rows.size() << "] " << row.case_.name_ << " … " << std::flush;
     if (timed_out_series.count(row.case_.series_)) {
       row.skipped_ = true;
+      notes.push_back(row.case_.name_ + ": skipped, a smaller N of this series timed out");
       std::cerr << "skipped\n";
       continue;
     }
@@ -389,7 +390,8 @@ int main(int argc, char** argv) {
   if (load_now() > 0.5 * machine.cores_) std::cout << " (busy machine: timings are noisy, compare min columns)";
   std::cout << "\nexe " << config.exe_ << "; " << config.runs_ << " timed run(s) per case; generated scenes in "
             << work_dir << "\n";
-  std::cout << "wall time: `vecsym detect --format=json FILE > /dev/null`, spawn to reaped; RSS: largest ru_maxrss";
+  std::cout << "wall time: `vecsym detect --format=json FILE > /dev/null`, spawn to reaped; CPU: median user+sys of "
+               "the same runs; RSS: largest ru_maxrss";
   if (config.inkex_)
     std::cout << "\ninkex: PYTHONPATH=" << config.inkex_dir_ << " " << config.python_ << " " << config.inkex_script_
               << " FILE > /dev/null, runs alternating with vecsym's";

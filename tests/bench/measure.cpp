@@ -105,7 +105,7 @@ CaseResult measure_case(const Case& c, const BenchConfig& config) {
   out.stage_order_ = pipeline_order(out.stage_order_);
 
   // Timed runs, vecsym and inkex alternating so that drifting load hits both alike.
-  std::vector<double> wall, inkex;
+  std::vector<double> wall, cpu, inkex;
   const ProcessSpec detect{detect_argv(config, c, false), {}, "/dev/null", config.timeout_};
   const ProcessSpec noop{{config.python_, config.inkex_script_, c.path_},
                          {{"PYTHONPATH", config.inkex_dir_}}, "/dev/null", config.timeout_};
@@ -116,6 +116,7 @@ CaseResult measure_case(const Case& c, const BenchConfig& config) {
       spent_ms += r.wall_ms_;
       if (r.ok()) {
         wall.push_back(r.wall_ms_);
+        cpu.push_back(r.cpu_ms_);
         out.max_rss_mb_ = std::max(out.max_rss_mb_, r.max_rss_mb_);
       } else {
         out.error_ = failure("vecsym", r);
@@ -130,6 +131,7 @@ CaseResult measure_case(const Case& c, const BenchConfig& config) {
     }
   }
   out.wall_ms_ = summarize(wall);
+  out.cpu_ms_ = summarize(cpu);
   if (config.inkex_ && inkex_error.empty()) out.inkex_ms_ = summarize(inkex);
   if (!inkex_error.empty()) out.error_ += (out.error_.empty() ? "" : "; ") + inkex_error;
   return out;

@@ -34,6 +34,7 @@ struct Case {
 
 struct CaseResult {
   Summary wall_ms_;                            ///< vecsym detect --format=json > /dev/null
+  Summary cpu_ms_;                             ///< user + system CPU time of the same runs
   double max_rss_mb_ = 0.0;                    ///< largest ru_maxrss over the timed runs
   std::map<std::string, Summary> stages_ms_;   ///< report's timing_ms, per stage
   std::vector<std::string> stage_order_;       ///< keys of stages_ms_ in pipeline order

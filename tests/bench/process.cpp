@@ -105,6 +105,10 @@ ProcessResult run_process(const ProcessSpec& spec) {
   const auto end = std::chrono::steady_clock::now();
   r.timed_out_ = watchdog.disarm();
   r.wall_ms_ = std::chrono::duration<double, std::milli>(end - start).count();
+  auto ms_of = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_usec) / 1e3;
+  };
+  r.cpu_ms_ = ms_of(usage.ru_utime) + ms_of(usage.ru_stime);
   r.max_rss_mb_ = static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: KiB
   r.exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 

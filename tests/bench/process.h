@@ -14,6 +14,7 @@ struct ProcessResult {
   bool timed_out_ = false;  ///< killed by the watchdog
   int exit_code_ = -1;      ///< exit status, or 128 + signal
   double wall_ms_ = 0.0;    ///< spawn → reaped, steady clock
+  double cpu_ms_ = 0.0;     ///< user + system CPU time of the child (robust to a busy machine)
   double max_rss_mb_ = 0.0; ///< ru_maxrss of the child, MiB
   std::string stderr_;      ///< first bytes the child wrote on stderr (for error messages)
   bool ok() const { return started_ && !timed_out_ && exit_code_ == 0; }
