@@ -28,6 +28,12 @@ if(VECSYM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(VECSYM_FUZZ)
+  # Coverage and sanitizers for every target, so libFuzzer sees the library's branches.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 function(vecsym_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
 endfunction()

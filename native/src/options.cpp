@@ -21,6 +21,11 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"corners", "use corners as features (straight-line art)", &o.match_.corners_});
   // Reading the document.
   v(OptionInfo{"max-use-depth", "longest chain of nested <use> followed", &o.scan_.max_use_depth_});
+  v(OptionInfo{"max-use-elements", "most elements instantiated through <use> in one document",
+               &o.scan_.max_use_elements_});
+  v(OptionInfo{"max-curves", "most curves read from one document; the rest is ignored", &o.scan_.max_curves_});
+  v(OptionInfo{"max-depth", "deepest element nesting read; deeper subtrees are skipped", &o.scan_.max_depth_});
+  v(OptionInfo{"max-samples", "most samples taken; the spacing grows to stay below", &o.sample_.max_samples_});
   // Sampling (§4.1-4.2).
   v(OptionInfo{"sample-spacing", "sample spacing d_s, fraction of scene size (paper: 1/100)",
                &o.sample_.spacing_});

@@ -1,6 +1,12 @@
-# libFuzzer target over load → detect → report → tag → serialize (-DVECSYM_FUZZ=ON, clang only).
-#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DVECSYM_FUZZ=ON -DVECSYM_TESTS=OFF
-#   cmake --build build-fuzz --target vecsym_fuzz && build-fuzz/tests/fuzz/vecsym_fuzz tests/fuzz/corpus
+# libFuzzer target over load → clear → detect → report → tag → serialize → reload → clear
+# (-DVECSYM_FUZZ=ON, clang only; the top-level CMakeLists instruments every target with
+# -fsanitize=fuzzer-no-link,address,undefined so that coverage reaches the library).
+#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DVECSYM_FUZZ=ON -DVECSYM_TESTS=OFF \
+#     -DVECSYM_BENCH=OFF -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only"
+#   cmake --build build-fuzz --target vecsym_fuzz
+#   mkdir -p fuzz-work && build-fuzz/tests/fuzz/vecsym_fuzz -max_total_time=1800 -timeout=10 \
+#     -rss_limit_mb=2048 -jobs=1 -artifact_prefix=fuzz-work/ fuzz-work tests/fuzz/corpus
+# Crashers go to tests/fuzz/corpus/ and become cases in tests/test_bad_input.cpp.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "VECSYM_FUZZ needs clang (CXX=clang++)")
 endif()
