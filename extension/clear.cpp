@@ -143,7 +143,12 @@ ClearResult clear_tagging(pugi::xml_document& xml) {
     for (std::string p; in >> p;) declared_by_us.insert(p);
   }
   for (auto node : elements_preorder(root)) {
-    if (vecsym_attribute(node, prefixes, tag::kAddedId)) node.remove_attribute("id");
+    if (auto added = vecsym_attribute(node, prefixes, tag::kAddedId)) {
+      if (std::string_view(added.value()) == "empty")
+        node.attribute("id").set_value("");
+      else
+        node.remove_attribute("id");
+    }
     for (pugi::xml_attribute a = node.first_attribute(); a;) {
       pugi::xml_attribute next = a.next_attribute();
       std::string_view name = a.name();

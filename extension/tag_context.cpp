@@ -56,9 +56,11 @@ std::string TagContext::ensure_id(pugi::xml_node node) {
   if (auto id = node.attribute("id"); id && *id.value()) return id.value();
   std::string id = ids_.make("vecsym-" + std::string(local_name(node)));
   pugi::xml_attribute a = node.attribute("id");
+  // An empty id="" the user wrote must come back on clear: added-id="empty" says so.
+  const bool had_empty = static_cast<bool>(a);
   if (!a) a = node.append_attribute("id");
   a.set_value(id.c_str());
-  set(node, tag::kAddedId, "1");
+  set(node, tag::kAddedId, had_empty ? "empty" : "1");
   return id;
 }
 

@@ -20,7 +20,8 @@
 ///     symmetry item: symmetry, type, axis-point, axis-direction, center, angle, order, factor,
 ///       vector, score.
 /// - Root: declared (prefixes of namespaces vecsym declared, removed again by clear).
-/// - Any node vecsym gave an id to: added-id="1" (clear removes the id again).
+/// - Any node vecsym gave an id to: added-id="1" (clear removes the id again), or added-id="empty"
+///   when the node had id="" (clear sets it back to "").
 namespace vecsym::tag {
 
 constexpr const char* kPreferredPrefix = "vecsym";

@@ -171,25 +171,39 @@ class Matcher {
     std::sort(by_slope_.begin(), by_slope_.end());
   }
 
-  /// Indices in [lo, hi] of `index`, nearest `key` first, at most max_candidates_.
+  /// Indices in [lo, hi] of `index`, nearest `key` first (ties: smaller index first), at most
+  /// max_candidates_. `index` is sorted, so the nearest keys lie on both sides of `key`: merge
+  /// outwards from there in O(cap + log n). (Copying the whole range first made matching
+  /// quadratic when many samples share a signature, e.g. a path of 1,000,000 equal corners.)
   std::vector<std::uint32_t> candidates(const std::vector<Keyed>& index, double key, double lo,
                                         double hi) const {
     auto first = std::lower_bound(index.begin(), index.end(), Keyed{lo, 0});
     auto last = std::upper_bound(index.begin(), index.end(), Keyed{hi, UINT32_MAX});
-    std::vector<Keyed> range(first, last);
+    if (first >= last) return {};
     const auto cap = static_cast<std::size_t>(std::max(1, o_.max_candidates_));
     auto nearer = [key](const Keyed& a, const Keyed& b) {
       const double da = std::abs(a.key_ - key), db = std::abs(b.key_ - key);
       return da < db || (da == db && a.index_ < b.index_);
     };
-    if (range.size() > cap) {
-      std::nth_element(range.begin(), range.begin() + static_cast<long>(cap), range.end(), nearer);
-      range.resize(cap);
-    }
-    std::sort(range.begin(), range.end(), nearer);
+    auto pos = std::lower_bound(first, last, Keyed{key, 0});
+    // Right of pos: keys grow, equal keys by index, i.e. nearest first. Left of pos: one run of
+    // equal keys at a time, [group_begin, group_end), emitted from its smallest index.
+    auto right = pos, group_begin = pos, group_end = pos, left = pos;
     std::vector<std::uint32_t> out;
-    out.reserve(range.size());
-    for (const Keyed& k : range) out.push_back(k.index_);
+    out.reserve(std::min(cap, static_cast<std::size_t>(last - first)));
+    while (out.size() < cap) {
+      if (left == group_end && group_begin != first) {
+        group_end = group_begin;
+        group_begin = std::lower_bound(first, group_end, Keyed{(group_end - 1)->key_, 0});
+        left = group_begin;
+      }
+      const bool have_left = left != group_end, have_right = right != last;
+      if (!have_left && !have_right) break;
+      if (have_right && (!have_left || nearer(*right, *left)))
+        out.push_back((right++)->index_);
+      else
+        out.push_back((left++)->index_);
+    }
     return out;
   }
 

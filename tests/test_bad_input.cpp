@@ -1,0 +1,523 @@
+// The catalogue of hostile input (issue 8), run through the executable the way Inkscape and
+// shell users run it. Each case expects one of two behaviours:
+//   a clear error: exactly one line on stderr starting "vecsym: ", nothing on stdout, exit 2;
+//   correct handling: exit 0, empty stderr, output that loads again, and (for detect) a
+//     `vecsym clear` of the output that equals the input after canonicalisation.
+// Every child runs under a deadline and is killed when it passes it, so nothing here can hang.
+// The limit that applies to each case is named in a comment above it. Big inputs (1,000,000
+// segments, 10,000 transforms, 10,000 groups, use bombs, 50 MB) are generated into a temp dir.
+#include <catch2/catch.hpp>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "support/canonical.h"
+#include "vecsym/document.h"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Deadlines. The machine the suite runs on may be loaded and the build may carry sanitizers,
+/// so these are far above what the cases need on an idle machine (well under a second each,
+/// except the 1,000,000-segment path and the 50 MB document: a few seconds in a release build).
+constexpr double kSmallSeconds = 120;
+constexpr double kBigSeconds = 540;
+
+struct Run {
+  int code = -1;
+  bool timed_out = false;
+  double seconds = 0;
+  std::string out, err;
+};
+
+fs::path scratch() {
+  static fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("vecsym_test_bad_input_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path write_file(const std::string& name, const std::string& bytes) {
+  fs::path p = scratch() / name;
+  std::ofstream(p, std::ios::binary) << bytes;
+  return p;
+}
+
+fs::path bad(const std::string& name) { return fs::path(VECSYM_TEST_DATA) / "bad" / name; }
+
+/// Run the executable with `args`, stdin from `stdin_path`, killed after `deadline` seconds.
+Run run(const std::vector<std::string>& args, double deadline = kSmallSeconds,
+        const fs::path& stdin_path = "/dev/null") {
+  static int counter = 0;
+  const std::string tag = std::to_string(++counter);
+  const fs::path out = scratch() / ("out" + tag), err = scratch() / ("err" + tag);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, stdin_path.c_str(), O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> words{VECSYM_EXE};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const auto start = std::chrono::steady_clock::now();
+  Run r;
+  if (posix_spawn(&pid, VECSYM_EXE, &actions, nullptr, argv.data(), environ) != 0) {
+    posix_spawn_file_actions_destroy(&actions);
+    FAIL("cannot start " << VECSYM_EXE);
+  }
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  while (true) {
+    pid_t done = ::waitpid(pid, &status, WNOHANG);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (done == pid) break;
+    if (r.seconds > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      r.timed_out = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  r.code = (!r.timed_out && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
+  r.out = read_file(out);
+  r.err = read_file(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+/// A clear error: one stderr line starting "vecsym: " (then `prefix`), nothing on stdout, exit 2.
+void require_error(const Run& r, const std::string& prefix = "") {
+  INFO("stderr: " << r.err << " (" << r.seconds << " s)");
+  REQUIRE_FALSE(r.timed_out);
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK(lines(r.err) == 1);
+  CHECK(r.err.rfind("vecsym: " + prefix, 0) == 0);
+}
+
+/// Correct handling: exit 0, empty stderr, a document that loads again.
+void require_document(const Run& r) {
+  INFO("stderr: " << r.err.substr(0, 500) << " (" << r.seconds << " s)");
+  REQUIRE_FALSE(r.timed_out);
+  REQUIRE(r.code == 0);
+  CHECK(r.err.empty());
+  auto again = vecsym::load_document(r.out);
+  INFO("output does not load: " << (again ? "" : again.error().message_));
+  CHECK(again.has_value());
+}
+
+/// Correct handling for --format=json: exit 0, empty stderr, a JSON report.
+nlohmann::json require_report(const Run& r) {
+  INFO("stderr: " << r.err.substr(0, 500) << " (" << r.seconds << " s)");
+  REQUIRE_FALSE(r.timed_out);
+  REQUIRE(r.code == 0);
+  CHECK(r.err.empty());
+  nlohmann::json report = nlohmann::json::parse(r.out, nullptr, false);
+  REQUIRE_FALSE(report.is_discarded());
+  REQUIRE(report.contains("document"));
+  return report;
+}
+
+/// detect → clear gives back the input (after canonicalisation); detect and clear both succeed.
+std::string require_round_trip(const fs::path& in, double deadline = kSmallSeconds,
+                               const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args{"detect"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  args.push_back(in.string());
+  Run detected = run(args, deadline);
+  require_document(detected);
+  fs::path tagged = write_file(in.filename().string() + ".tagged.svg", detected.out);
+  Run cleared = run({"clear", tagged.string()}, deadline);
+  require_document(cleared);
+  const std::string input = read_file(in);
+  CHECK(vecsym::test::canonical_xml(cleared.out) == vecsym::test::canonical_xml(input));
+  return detected.out;
+}
+
+/// Edit on an input: either a clear error (nothing to edit) or a document; never anything else.
+void require_edit_is_safe(const fs::path& in, const std::vector<std::string>& ids = {},
+                          double deadline = kSmallSeconds) {
+  std::vector<std::string> args{"edit", "--spacing=1.5"};
+  for (const auto& id : ids) args.push_back("--id=" + id);
+  args.push_back(in.string());
+  Run r = run(args, deadline);
+  INFO("edit stderr: " << r.err);
+  REQUIRE_FALSE(r.timed_out);
+  if (r.code == 0)
+    require_document(r);
+  else
+    require_error(r);
+}
+
+std::string triangle(const std::string& id, double x, double y) {
+  std::ostringstream s;
+  s << "<path id=\"" << id << "\" d=\"M " << x << ' ' << y << " L " << x + 10 << ' ' << y << " L "
+    << x + 5 << ' ' << y + 10 << " Z\"/>";
+  return s.str();
+}
+
+const std::string kSvgOpen = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">";
+
+}  // namespace
+
+// --- Unreadable documents: one error line. Limit: none needed (the parser is linear). ---
+
+TEST_CASE("bad input: empty file, for detect, clear and edit") {
+  fs::path empty = write_file("empty.svg", "");
+  for (const char* command : {"detect", "clear", "edit"})
+    require_error(run({command, empty.string()}), "cannot read document: ");
+  require_error(run({"detect", "-"}, kSmallSeconds, empty), "cannot read document: ");
+}
+
+TEST_CASE("bad input: binary garbage") {
+  std::string garbage;
+  std::uint32_t x = 12345;
+  for (int i = 0; i < 4096; ++i) {
+    x = x * 1103515245u + 12345u;
+    garbage.push_back(static_cast<char>(x >> 24));
+  }
+  fs::path in = write_file("garbage.bin", garbage);
+  for (const char* command : {"detect", "clear", "edit"})
+    require_error(run({command, in.string()}), "cannot read document: ");
+  // NUL bytes inside an otherwise good document.
+  fs::path nul = write_file("nul.svg", kSvgOpen + std::string("\0\0\0", 3) + triangle("a", 1, 1) + "</svg>");
+  Run r = run({"detect", nul.string()});
+  REQUIRE_FALSE(r.timed_out);
+  if (r.code == 0)
+    require_document(r);
+  else
+    require_error(r, "cannot read document: ");
+}
+
+TEST_CASE("bad input: truncated document names the line and column") {
+  for (const char* command : {"detect", "clear", "edit"}) {
+    Run r = run({command, bad("truncated.svg").string()});
+    require_error(r, "cannot read document: ");
+    CHECK(r.err.find("(line ") != std::string::npos);
+  }
+}
+
+TEST_CASE("bad input: XML that is not SVG") {
+  for (const char* command : {"detect", "clear", "edit"}) {
+    Run r = run({command, bad("not_svg.xml").string()});
+    require_error(r, "cannot read document: ");
+    CHECK(r.err.find("html") != std::string::npos);
+  }
+}
+
+// --- Documents that must be handled. ---
+
+TEST_CASE("bad input: an svg:svg prefixed root is read and tagged") {
+  std::string tagged = require_round_trip(bad("prefixed_root.svg"));
+  CHECK(tagged.find("<svg:svg") != std::string::npos);
+  auto report = require_report(run({"detect", "--format=json", bad("prefixed_root.svg").string()}));
+  CHECK(report["elements"].size() == 3);
+  require_edit_is_safe(bad("prefixed_root.svg"), {"t1"});
+}
+
+TEST_CASE("bad input: non-UTF-8 bytes are kept byte for byte") {
+  std::string tagged = require_round_trip(bad("non_utf8.svg"));
+  CHECK(tagged.find("caf\xe9 \xff\xfe na\xefve") != std::string::npos);
+  Run cleared = run({"clear", bad("non_utf8.svg").string()});
+  require_document(cleared);
+  CHECK(cleared.out == read_file(bad("non_utf8.svg")));
+  require_edit_is_safe(bad("non_utf8.svg"));
+}
+
+TEST_CASE("bad input: a UTF-8 byte order mark") {
+  require_round_trip(bad("bom.svg"));
+  auto report = require_report(run({"detect", "--format=json", bad("bom.svg").string()}));
+  CHECK(report["elements"].size() == 2);
+}
+
+// Limit: entities are never expanded, so the output stays the size of the input.
+TEST_CASE("bad input: billion laughs stays harmless and its references survive") {
+  Run r = run({"detect", bad("billion_laughs.svg").string()});
+  require_document(r);
+  CHECK(r.seconds < kSmallSeconds);
+  CHECK(r.out.size() < 20 * read_file(bad("billion_laughs.svg")).size());
+  CHECK(r.out.find("lollol") == std::string::npos);
+  // The entity reference is written back as a reference, not as the text "&lol9;".
+  CHECK(r.out.find("<title>&lol9;</title>") != std::string::npos);
+  require_round_trip(bad("billion_laughs.svg"));
+  Run cleared = run({"clear", bad("billion_laughs.svg").string()});
+  require_document(cleared);
+  CHECK(cleared.out == read_file(bad("billion_laughs.svg")));
+}
+
+// External entities are never fetched or read: the content of the file they name never appears.
+TEST_CASE("bad input: external entities are never read") {
+  const std::string secret = "vecsym-secret-7f3a9c";
+  fs::path secret_file = write_file("secret.txt", secret);
+  std::string doc = "<?xml version=\"1.0\"?>\n<!DOCTYPE svg [\n  <!ENTITY xxe SYSTEM \"file://" +
+                    secret_file.string() + "\">\n  <!ENTITY rel SYSTEM \"" + secret_file.string() +
+                    "\">\n]>\n" + kSvgOpen + "<title>&xxe;&rel;</title><desc>&xxe;</desc>" +
+                    triangle("a", 1, 1) + triangle("b", 40, 1) + "<path id=\"c\" d=\"M0 0 L 5 5\" class=\"&xxe;\"/></svg>\n";
+  fs::path in = write_file("xxe_local.svg", doc);
+  for (const char* command : {"detect", "clear"}) {
+    Run r = run({command, in.string()});
+    require_document(r);
+    CHECK(r.out.find(secret) == std::string::npos);
+    CHECK(r.out.find("&xxe;") != std::string::npos);
+  }
+  auto report = require_report(run({"detect", "--format=json", in.string()}));
+  CHECK(report.dump().find(secret) == std::string::npos);
+  Run passwd = run({"detect", bad("xxe.svg").string()});
+  require_document(passwd);
+  CHECK(passwd.out.find("root:") == std::string::npos);
+  require_round_trip(bad("xxe.svg"));
+  require_edit_is_safe(in);
+}
+
+// Path data errors: the commands before the error are used (as SVG says), the document is kept.
+TEST_CASE("bad input: path data errors in the middle") {
+  std::string tagged = require_round_trip(bad("path_errors.svg"));
+  CHECK(tagged.find("d=\"M 10 10 L 20 10 L 15 20 X 5 5 L 0 0 Z\"") != std::string::npos);
+  auto report = require_report(run({"detect", "--format=json", bad("path_errors.svg").string()}));
+  CHECK(report["skipped"]["bad_path_data"].get<int>() >= 4);
+  require_edit_is_safe(bad("path_errors.svg"), {"ok1"});
+}
+
+// Non-finite numbers: geometry with NaN/Inf is skipped (counted), nothing non-finite is written.
+TEST_CASE("bad input: 1e999, nan and -0 in path data, shapes and transforms") {
+  std::string tagged = require_round_trip(bad("numbers.svg"));
+  auto report = require_report(run({"detect", "--format=json", bad("numbers.svg").string()}));
+  CHECK(report["skipped"]["non_finite"].get<int>() >= 1);
+  // Whatever vecsym wrote is finite: no attribute of ours holds nan or inf.
+  for (const char* word : {"nan", "inf"}) {
+    for (std::size_t at = tagged.find("vecsym:"); at != std::string::npos; at = tagged.find("vecsym:", at + 1)) {
+      std::size_t end = tagged.find('"', tagged.find('"', at) + 1);
+      std::string attr = tagged.substr(at, end - at);
+      INFO(attr);
+      CHECK(attr.find(word) == std::string::npos);
+    }
+  }
+  require_edit_is_safe(bad("numbers.svg"), {"ok1"});
+}
+
+TEST_CASE("bad input: zero-length segments and degenerate arcs") {
+  require_round_trip(bad("degenerate.svg"));
+  require_report(run({"detect", "--format=json", bad("degenerate.svg").string()}));
+  require_edit_is_safe(bad("degenerate.svg"));
+}
+
+// Singular transforms: what they draw has no area; skipped as non-finite geometry.
+TEST_CASE("bad input: scale(0) and singular matrices") {
+  require_round_trip(bad("singular.svg"));
+  auto report = require_report(run({"detect", "--format=json", bad("singular.svg").string()}));
+  CHECK(report["document"]["scene_size"].get<double>() > 0);
+  require_edit_is_safe(bad("singular.svg"), {"ok1"});
+}
+
+// Limit: --max-samples (default 4,000,000) bounds the samples; corners always get one, and
+// signature look-ups are O(max-candidates) each, so 1,000,000 corners finish.
+TEST_CASE("bad input: a path of 1,000,000 segments") {
+  std::string d = "M 0 0";
+  d.reserve(30'000'000);
+  for (int i = 0; i < 500'000; ++i) d += " l 1 1 l 1 -1";
+  fs::path in = write_file("million.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\"><path id=\"zigzag\" d=\"" +
+                                              d + "\"/></svg>\n");
+  auto report = require_report(run({"detect", "--format=json", in.string()}, kBigSeconds));
+  CHECK(report["document"]["scene_size"].get<double>() > 1'000'000);
+  Run cleared = run({"clear", in.string()}, kBigSeconds);
+  require_document(cleared);
+  CHECK(cleared.out == read_file(in));
+}
+
+// Limit: transform lists are parsed linearly; no count limit needed.
+TEST_CASE("bad input: a transform list of 10,000 entries") {
+  std::string list;
+  for (int i = 0; i < 2'500; ++i) list += "translate(0.001 0) rotate(0.01) scale(1.00001) skewX(0.001) ";
+  fs::path in = write_file("transforms.svg", kSvgOpen + "<path id=\"a\" transform=\"" + list +
+                                                 "\" d=\"M 10 10 L 20 10 L 15 20 Z\"/>" +
+                                                 triangle("b", 40, 10) + "</svg>\n");
+  require_round_trip(in, kBigSeconds);
+  auto report = require_report(run({"detect", "--format=json", in.string()}, kBigSeconds));
+  CHECK(report["document"]["scene_size"].get<double>() > 0);
+}
+
+// Limit: --max-depth (default 100,000) nesting levels; every walk is iterative (no stack overflow).
+TEST_CASE("bad input: 10,000 nested groups") {
+  std::string open, close;
+  for (int i = 0; i < 10'000; ++i) {
+    open += "<g id=\"g" + std::to_string(i) + "\" transform=\"translate(0.001 0)\">";
+    close += "</g>";
+  }
+  fs::path in = write_file("nested.svg", kSvgOpen + open + triangle("a", 10, 10) + triangle("b", 40, 10) +
+                                             triangle("c", 70, 10) + close + "</svg>\n");
+  require_round_trip(in, kBigSeconds);
+  auto report = require_report(run({"detect", "--format=json", in.string()}, kBigSeconds));
+  CHECK(report["elements"].size() == 3);
+  require_edit_is_safe(in, {"a"}, kBigSeconds);
+  // A lower --max-depth skips the deep subtree instead.
+  auto shallow = require_report(run({"detect", "--format=json", "--max-depth=100", in.string()}, kBigSeconds));
+  CHECK(shallow["elements"].empty());
+  CHECK(shallow["skipped"]["not_rendered"].get<int>() >= 1);
+}
+
+// Limit: cycles are cut where they close and counted in skipped.use_limit.
+TEST_CASE("bad input: <use> cycles and self-references") {
+  require_round_trip(bad("use_cycles.svg"));
+  auto report = require_report(run({"detect", "--format=json", bad("use_cycles.svg").string()}));
+  CHECK(report["skipped"]["use_limit"].get<int>() >= 3);
+  require_edit_is_safe(bad("use_cycles.svg"), {"pa"});
+}
+
+// Limit: --max-use-elements (default 1,000,000 instantiated elements) and --max-use-depth
+// (default 32): 10 levels of 10 uses each would be 10^9 copies.
+TEST_CASE("bad input: <use> chains that multiply into millions of copies are bounded") {
+  std::string doc = "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
+                    "viewBox=\"0 0 100 100\"><defs><path id=\"g0\" d=\"M 0 0 L 1 0 L 0.5 1 Z\"/>";
+  for (int level = 1; level <= 9; ++level) {
+    doc += "<g id=\"g" + std::to_string(level) + "\">";
+    for (int j = 0; j < 10; ++j)
+      doc += "<use xlink:href=\"#g" + std::to_string(level - 1) + "\" x=\"" + std::to_string(j * 2) + "\"/>";
+    doc += "</g>";
+  }
+  doc += "</defs><use id=\"top\" xlink:href=\"#g9\"/></svg>\n";
+  fs::path in = write_file("use_bomb.svg", doc);
+  auto small = require_report(run({"detect", "--format=json", "--max-use-elements=2000", in.string()}, kBigSeconds));
+  CHECK(small["skipped"]["use_limit"].get<int>() >= 1);
+  Run cleared = run({"clear", in.string()});
+  require_document(cleared);
+  CHECK(cleared.out == doc);
+  auto bounded = require_report(run({"detect", "--format=json", "--max-use-depth=3", in.string()}, kBigSeconds));
+  CHECK(bounded["skipped"]["use_limit"].get<int>() >= 1);
+}
+
+// Limit: 256 MiB of input (larger input is an error); time and memory grow linearly with size.
+TEST_CASE("bad input: a 50 MB document") {
+  std::string doc = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10000 10000\">\n  <desc>";
+  // Mostly text and metadata (what makes real documents big: embedded fonts, base64, comments),
+  // with a few thousand shapes to detect in.
+  while (doc.size() < 50u << 20) doc += "lorem ipsum dolor sit amet, consectetur adipiscing elit &amp; more. ";
+  doc += "</desc>\n";
+  for (int i = 0; i < 2'000; ++i) doc += "  " + triangle("t" + std::to_string(i), (i % 50) * 20.0, (i / 50) * 20.0) + "\n";
+  doc += "</svg>\n";
+  fs::path in = write_file("big.svg", doc);
+  Run detected = run({"detect", in.string()}, kBigSeconds);
+  require_document(detected);
+  CHECK(detected.out.size() > doc.size());
+  Run cleared = run({"clear", in.string()}, kBigSeconds);
+  require_document(cleared);
+  CHECK(cleared.out == doc);
+  fs::path tagged = write_file("big.tagged.svg", detected.out);
+  Run back = run({"clear", tagged.string()}, kBigSeconds);
+  require_document(back);
+  CHECK(vecsym::test::canonical_xml(back.out) == vecsym::test::canonical_xml(doc));
+}
+
+// --- Tagging and editing. ---
+
+TEST_CASE("bad input: ids with quotes, spaces, unicode, ]]> and markup characters") {
+  std::string tagged = require_round_trip(bad("odd_ids.svg"));
+  CHECK(tagged.find("id=\"\"") != std::string::npos);  // the empty id comes back on clear
+  for (const char* id : {"a\"b", "with space", "ünïcødé-✓", "]]>", "<tag>&", "it's"}) {
+    INFO(id);
+    Run r = run({"detect", "--format=json", std::string("--id=") + id, bad("odd_ids.svg").string()});
+    require_report(r);
+    require_edit_is_safe(bad("odd_ids.svg"), {id});
+  }
+  fs::path tagged_file = write_file("odd_ids.tagged.svg", tagged);
+  require_edit_is_safe(tagged_file, {"a\"b"});
+  // New ids never collide with the document's, however odd those are.
+  auto doc = vecsym::load_document(tagged);
+  REQUIRE(doc);
+  std::vector<std::string> ids;
+  for (pugi::xpath_node n : doc->xml().select_nodes("//*[@id]")) ids.push_back(n.node().attribute("id").value());
+  std::sort(ids.begin(), ids.end());
+  auto dup = std::adjacent_find(ids.begin(), ids.end(), [](const std::string& a, const std::string& b) {
+    return a == b && a != "dup" && !a.empty();
+  });
+  CHECK(dup == ids.end());
+}
+
+// Re-running is safe: detect replaces its earlier tagging, groups never nest deeper.
+TEST_CASE("bad input: a document tagged by an earlier run") {
+  fs::path leaves = fs::path(VECSYM_TEST_DATA) / "examples" / "leaves.svg";
+  Run first = run({"detect", leaves.string()});
+  require_document(first);
+  fs::path once = write_file("leaves.once.svg", first.out);
+  Run second = run({"detect", once.string()});
+  require_document(second);
+  CHECK(vecsym::test::canonical_xml(second.out) == vecsym::test::canonical_xml(first.out));
+  fs::path twice = write_file("leaves.twice.svg", second.out);
+  Run cleared = run({"clear", twice.string()});
+  require_document(cleared);
+  CHECK(vecsym::test::canonical_xml(cleared.out) == vecsym::test::canonical_xml(read_file(leaves)));
+  // Edit works on the older run's markup, without detecting again.
+  Run edited = run({"edit", "--spacing=1.2", "--id=drop3", once.string()});
+  require_document(edited);
+}
+
+// Hand-edited and broken markup: read as far as it makes sense, never trusted further.
+TEST_CASE("bad input: hand-edited and broken vecsym markup") {
+  for (const char* command : {"detect", "clear"}) {
+    INFO(command);
+    require_document(run({command, bad("broken_markup.svg").string()}));
+  }
+  Run cleared = run({"clear", bad("broken_markup.svg").string()});
+  CHECK(cleared.out.find("vecsym:") == std::string::npos);
+  require_edit_is_safe(bad("broken_markup.svg"), {"t1"});
+  require_edit_is_safe(bad("broken_markup.svg"), {"arr"});
+  require_edit_is_safe(bad("broken_markup.svg"));
+
+  // A real run's markup, damaged value by value.
+  fs::path leaves = fs::path(VECSYM_TEST_DATA) / "examples" / "leaves.svg";
+  Run first = run({"detect", leaves.string()});
+  require_document(first);
+  const std::vector<std::pair<std::string, std::string>> damages = {
+      {"vecsym:positions=\"", "vecsym:positions=\"nan x 1e999 "},
+      {"vecsym:frame=\"", "vecsym:frame=\"1e999 "},
+      {"vecsym:elements=\"", "vecsym:elements=\"nowhere "},
+      {"vecsym:path=\"", "vecsym:path=\"M nan "},
+      {"vecsym:transform=\"", "vecsym:transform=\"matrix(0 0 0 0 "},
+      {"vecsym:role=\"overlay\"", "vecsym:role=\"overlay-old\""},
+      {"vecsym:role=\"element\"", "vecsym:role=\"arrangement\""},
+      {"vecsym:spacing=\"", "vecsym:spacing=\"-"},
+      {"xmlns:vecsym=\"urn:vecsym:1\"", "xmlns:vecsym=\"urn:vecsym:0\""},
+  };
+  int index = 0;
+  for (const auto& [from, to] : damages) {
+    INFO(to);
+    std::string damaged = first.out;
+    for (std::size_t at = damaged.find(from); at != std::string::npos; at = damaged.find(from, at + to.size()))
+      damaged.replace(at, from.size(), to);
+    fs::path in = write_file("damaged" + std::to_string(index++) + ".svg", damaged);
+    require_document(run({"detect", in.string()}));
+    require_document(run({"clear", in.string()}));
+    require_edit_is_safe(in, {"drop3"});
+    require_edit_is_safe(in, {"leaf2"});
+  }
+}
