@@ -80,7 +80,7 @@ void require_error(const Run& r, const std::string& prefix) {
 
 }  // namespace
 
-TEST_CASE("--version and --help") {
+TEST_CASE("version and help: every option with its default") {
   Run v = run("--version");
   CHECK(v.code == 0);
   CHECK(v.out == "vecsym 0.1.0\n");
@@ -113,7 +113,7 @@ TEST_CASE("unknown options are ignored, in any order, and the temp file need not
   CHECK(scene_size(r.out) == Approx(std::hypot(130.0, 140.0)));
 }
 
-TEST_CASE("the hidden --command parameter selects the command; a positional one wins") {
+TEST_CASE("the hidden command parameter selects the command, a positional one wins") {
   fs::path in = write_file("two.svg", kTwo);
   Run r = run("--command=detect --format=json " + q(in));
   CHECK(r.code == 0);
@@ -127,14 +127,14 @@ TEST_CASE("the hidden --command parameter selects the command; a positional one 
   require_error(run(q(in)), "vecsym: no command given");
 }
 
-TEST_CASE("--id repeats and restricts the analysis") {
+TEST_CASE("the id option repeats and restricts the analysis") {
   fs::path in = write_file("two.svg", kTwo);
   CHECK(scene_size(run("detect --format=json --id=small " + q(in)).out) == Approx(5.0));
   CHECK(scene_size(run("detect --format=json --id=small --id=big " + q(in)).out) == Approx(std::hypot(130.0, 140.0)));
   CHECK(scene_size(run("detect --format=json --id big " + q(in)).out) == Approx(50.0));
 }
 
-TEST_CASE("--arg-file reads one argument per line") {
+TEST_CASE("an argument file holds one argument per line") {
   fs::path in = write_file("two.svg", kTwo);
   fs::path args = write_file("args.txt", "--command=detect\n--format=json\r\n\n--id=small\n--ignored=yes\n");
   Run r = run("--arg-file=" + q(args) + " " + q(in));
@@ -210,7 +210,7 @@ TEST_CASE("no geometry: the document unchanged, a valid empty report") {
   CHECK(report["arrangements"].empty());
 }
 
-TEST_CASE("--report writes the JSON as well; failing to write it is an error with empty stdout") {
+TEST_CASE("the report option writes the JSON as well, and failing to write it is an error with empty stdout") {
   fs::path in = write_file("two.svg", kTwo);
   fs::path report = scratch() / "report.json";
   Run r = run("detect --report=" + q(report) + " " + q(in));
@@ -221,7 +221,7 @@ TEST_CASE("--report writes the JSON as well; failing to write it is an error wit
                 "vecsym: cannot write report: ");
 }
 
-TEST_CASE("--verbose prints one summary line; without it stderr stays empty") {
+TEST_CASE("verbose prints one summary line, and without it stderr stays empty") {
   fs::path in = write_file("two.svg", kTwo);
   Run quiet = run("detect " + q(in));
   CHECK(quiet.err.empty());

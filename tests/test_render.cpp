@@ -154,7 +154,7 @@ std::vector<fs::path> inputs() {
 
 }  // namespace
 
-TEST_CASE("detect: renders unchanged with the overlay hidden; clear gives back the input") {
+TEST_CASE("detect renders unchanged with the overlay hidden, and clear gives back the input") {
   if (!fs::exists(kClipart)) WARN("openclipart-svg is not installed: only the bundled example runs");
   for (const auto& in : inputs()) {
     INFO(in);

@@ -259,7 +259,7 @@ TEST_CASE("clear declares nothing it did not remove: inkscape and sodipodi added
   CHECK(back.find("xmlns:sodipodi") == std::string::npos);
 }
 
-TEST_CASE("re-running replaces the earlier tagging; groups never nest deeper") {
+TEST_CASE("re-running replaces the earlier tagging, groups never nest deeper") {
   Tagged first = tag_text(test::svg_document(kBody));
   Document again = test::load_ok(first.output);
   ClearResult c = clear_tagging(again.xml_mutable());
