@@ -35,7 +35,9 @@ def facts(path):
             p = parent.get(p)
     ids = [e.get("id") for e in root.iter() if e.get("id")]
     vecsym_attrs = sum(1 for e in root.iter() for k in e.attrib if k.startswith("{" + VECSYM + "}"))
-    in_place = [e for e in root.iter() if role(e) is None and e.get(q(VECSYM, "element"))]
+    in_overlay = {d for o in overlays for d in o.iter()}
+    in_place = [e for e in root.iter()
+                if role(e) is None and e not in in_overlay and e.get(q(VECSYM, "element"))]
     out = {
         "overlays": len(overlays),
         "overlay_last": int(bool(overlays) and list(root)[-1] is overlays[0]),
