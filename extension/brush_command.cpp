@@ -17,8 +17,17 @@ Expected<CommandResult> run_brush(const BrushDocumentOptions& options, const std
   auto loaded = load_input(input);
   if (!loaded) return loaded.error();
   Document document = *loaded;
-  auto placed = with_detection(document, common.ids_, [&](const std::vector<std::string>& ids) {
-    return brush_document(document.xml_mutable(), ids, options);
+  // The path is found before any detection, which might tag it, and is not detected in.
+  BrushDocumentOptions with_path = options;
+  with_path.path_id_ = brush_path_id(document.xml(), common.ids_);
+  std::vector<std::string> sources;
+  for (const std::string& id : common.ids_)
+    if (id != with_path.path_id_) sources.push_back(id);
+  if (with_path.path_id_.empty() || sources.empty())
+    return Error{"select one arrangement (or one element or mirrored pair of it) and one path to brush along"};
+  auto placed = with_detection(document, sources, [&](std::vector<std::string> ids) {
+    ids.push_back(with_path.path_id_);
+    return brush_document(document.xml_mutable(), ids, with_path);
   });
   if (!placed) return placed.error();
   if (*placed == 0) return Error{"no arrangement found in the selection to brush with"};

@@ -63,15 +63,27 @@ void make_copy_independent(pugi::xml_node copy, const std::string& vecsym_colon,
 
 }  // namespace
 
+std::string brush_path_id(const pugi::xml_document& xml, const std::vector<std::string>& ids) {
+  pugi::xml_node root = xml.document_element();
+  const VecsymNames names(root);
+  const std::map<std::string, pugi::xml_node> by_id = nodes_by_id(root);
+  std::vector<std::string> found;
+  for (const std::string& id : ids)
+    if (auto n = by_id.find(id); n != by_id.end() && is_shape(n->second) && untagged(n->second, names))
+      found.push_back(id);
+  // Before detection the artwork is untagged too: the path is the last one selected.
+  return found.empty() ? std::string() : found.back();
+}
+
 Expected<int> brush_document(pugi::xml_document& xml, const std::vector<std::string>& ids,
                              const BrushDocumentOptions& options) {
   pugi::xml_node root = xml.document_element();
   const VecsymNames names(root);
   const std::map<std::string, pugi::xml_node> by_id = nodes_by_id(root);
   std::vector<pugi::xml_node> drawn;
-  for (const std::string& id : ids)
-    if (auto n = by_id.find(id); n != by_id.end() && is_shape(n->second) && untagged(n->second, names))
-      drawn.push_back(n->second);
+  const std::string path_id = options.path_id_.empty() ? brush_path_id(xml, ids) : options.path_id_;
+  if (auto n = by_id.find(path_id); !path_id.empty() && n != by_id.end() && is_shape(n->second))
+    drawn.push_back(n->second);
   if (drawn.size() != 1)
     return Error{"select one arrangement (or one element or mirrored pair of it) and one path to brush along"};
   std::vector<std::string> source_ids;

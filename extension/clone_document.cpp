@@ -134,9 +134,9 @@ CloneSummary clone_document(pugi::xml_document& xml, const std::vector<std::stri
     if (e.id_.empty() || cls.empty()) continue;
     bool whole = true;
     for (const std::string& src : split_words(names.get(r, tag::kSources))) {
-      auto n = by_id.find(src);
-      if (src.find(':') != std::string::npos || n == by_id.end() || !is_shape(n->second)) whole = false;
-      else e.nodes_.push_back(n->second);
+      const pugi::xml_node n = whole_source(src, by_id);
+      if (!n || !is_shape(n)) whole = false;
+      else e.nodes_.push_back(n);
     }
     if (!whole || e.nodes_.empty()) {
       ++summary.skipped_;

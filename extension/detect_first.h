@@ -17,12 +17,18 @@ std::vector<std::string> detect_and_tag(Document& document, const std::vector<st
 Expected<Document> load_input(const std::string& input);
 
 /// Run `step(ids)` (an Expected<int> count of things done); when it did nothing, detect in the
-/// selection and run it again on the carried-over selection.
+/// selection and run it again on the carried-over selection. When the selected objects alone
+/// form no arrangement (one leaf of a wreath), detect in the whole drawing and pick theirs.
 template <class Step>
 Expected<int> with_detection(Document& document, const std::vector<std::string>& ids, Step step) {
   Expected<int> done = step(ids);
   if (!done || *done != 0) return done;
-  return step(detect_and_tag(document, ids));
+  const std::vector<std::string> carried = detect_and_tag(document, ids);
+  if (!ids.empty() && carried.empty()) return 0;
+  done = step(carried);
+  if (!done || *done != 0 || ids.empty()) return done;
+  detect_and_tag(document, {});
+  return step(carried);
 }
 
 }  // namespace vecsym

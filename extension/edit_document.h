@@ -28,7 +28,13 @@ struct BrushDocumentOptions {
   int count_ = 0;
   /// `<use>` clones of the prototype's nodes instead of plain copies (default false).
   bool clones_ = false;
+  /// Id of the path to brush along (default empty: brush_path_id of the selection).
+  std::string path_id_;
 };
+
+/// The id of the selected shape that no detection owns (the path to brush along; the last one
+/// selected when there are several), or "".
+std::string brush_path_id(const pugi::xml_document& xml, const std::vector<std::string>& ids);
 
 /// Brush the selected arrangement (or the selected element or mirrored pair of one) along the one
 /// selected path that is not part of any detection (paper §5.1, Fig. 13). The copies go into a

@@ -93,6 +93,7 @@ std::vector<RecordArrangement> read_arrangements(pugi::xml_node root, const Vecs
       for (const auto& w : split_words(eid)) in_place[w].push_back(n);
   }
 
+  const std::map<std::string, pugi::xml_node> by_id = nodes_by_id(root);
   std::vector<RecordArrangement> out;
   for (const std::string& aid : order) {
     RecordArrangement a;
@@ -130,9 +131,9 @@ std::vector<RecordArrangement> read_arrangements(pugi::xml_node root, const Vecs
         if (c.size() >= 2) geometry.centroid_ = Point(c[0], c[1]);
         const auto len = parse_numbers(names.get(m, tag::kLength));
         if (!len.empty()) geometry.size_ = len[0];
-        // Partial subpaths ("node:0,2") cannot move by a transform of their node.
+        // Partial subpaths ("node:0,2" of more) cannot move by a transform of their node.
         for (const auto& src : split_words(names.get(m, tag::kSources)))
-          if (src.find(':') != std::string::npos) re.movable_ = false;
+          if (!whole_source(src, by_id)) re.movable_ = false;
       } else {
         re.movable_ = false;
       }
@@ -180,6 +181,21 @@ std::map<std::string, pugi::xml_node> nodes_by_id(pugi::xml_node root) {
   for (pugi::xml_node n : elements_in_order(root))
     if (auto id = n.attribute("id")) by_id.emplace(id.value(), n);
   return by_id;
+}
+
+pugi::xml_node whole_source(const std::string& word, const std::map<std::string, pugi::xml_node>& by_id) {
+  const auto colon = word.find(':');
+  auto found = by_id.find(word.substr(0, colon));
+  if (found == by_id.end()) return {};
+  if (colon == std::string::npos) return found->second;
+  std::set<int> listed;
+  for (const auto& w : split_words(word.substr(colon + 1), ','))
+    listed.insert(std::atoi(w.c_str()));
+  const std::size_t subpaths = element_geometry(found->second).size();
+  if (listed.size() != subpaths) return {};
+  for (std::size_t k = 0; k < subpaths; ++k)
+    if (!listed.count(static_cast<int>(k))) return {};
+  return found->second;
 }
 
 bool is_shape(pugi::xml_node n) {

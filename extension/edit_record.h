@@ -61,6 +61,10 @@ SelectedRecord selected_record(pugi::xml_node node, pugi::xml_node root, const V
 /// Every element with an id under `root`, by id.
 std::map<std::string, pugi::xml_node> nodes_by_id(pugi::xml_node root);
 
+/// The node a `sources` word ("id" or "id:0,2") names, when the word covers all of its subpaths;
+/// an empty node otherwise (partial nodes cannot move or be cloned on their own).
+pugi::xml_node whole_source(const std::string& word, const std::map<std::string, pugi::xml_node>& by_id);
+
 /// A basic shape or path (what Brush draws along and Clone replaces).
 bool is_shape(pugi::xml_node node);
 

@@ -115,3 +115,18 @@ TEST_CASE("clone: a repeat painted differently stays") {
   CHECK(after.find("<path id=\"p3\"") != std::string::npos);
   CHECK(differing_pixels(before, after, "painted") == 0);
 }
+
+TEST_CASE("clone: sources listing every subpath are whole nodes, a part is not") {
+  GeneratedArrangement g = generate_arrangement(line_curve(Point(100, 300), Point(1000, 300)), Layout{});
+  const std::string plain = tagged_svg(g);
+  for (const auto& [suffix, clones] : {std::pair<std::string, int>{":0,1", 6}, {":0", 0}}) {
+    std::string svg = plain;
+    for (int k = 1; k <= 7; ++k) {
+      const std::string from = "vecsym:sources=\"p" + std::to_string(k) + "\"";
+      svg.replace(svg.find(from), from.size(), "vecsym:sources=\"p" + std::to_string(k) + suffix + "\"");
+    }
+    CloneSummary s;
+    clone_svg(svg, &s);
+    CHECK(s.clones_ == clones);
+  }
+}

@@ -66,4 +66,32 @@ moves = [wrap(ang(a[k]) - ang(b[k])) for k in b]
 print("moves", ["%.2f" % m for m in moves])
 sys.exit(0 if all(abs(abs(m) - 18.0) < 0.6 for m in moves) else 1)
 PY
+
+# Brush: leaf1's rule along a drawn stroke (default parameters: as many plain copies as fit).
+sed 's#</svg>#  <path id="stroke" style="fill:none;stroke:\#999;stroke-width:2" d="M 440 560 C 520 420 640 640 780 470"/>\n</svg>#' \
+  "$IN" > "$WORK/stroke.svg"
+inkscape_actions "$WORK/stroke.svg" "$WORK/stroke_detected.svg" "org.vecsym.detect.noprefs"
+inkscape_actions "$WORK/stroke_detected.svg" "$WORK/brushed.svg" "select-by-id:leaf1,stroke;org.vecsym.brush.noprefs"
+python3 - "$WORK/brushed.svg" <<'PY' || fail "brush: copies in the export"
+import math, re, sys
+import xml.etree.ElementTree as ET
+V = "{urn:vecsym:1}"
+root = ET.parse(sys.argv[1]).getroot()
+groups = {g.get(V + "arrangement"): g for g in root.iter() if g.get(V + "role") == "arrangement"}
+ring = next(g for g in groups.values() if g.get(V + "kind") == "circular")
+radius = float(re.search(r"A\s*([\d.]+)", ring.get(V + "path")).group(1))
+brushed = [g for g in groups.values() if "brushed" in (g.get("{http://www.inkscape.org/namespaces/inkscape}label") or "")]
+assert len(brushed) == 1, "one brushed arrangement"
+s = [float(v) for v in brushed[0].get(V + "positions").split()]
+copies = [e for e in brushed[0] if e.get(V + "role") == "element"]
+gap = 2 * math.pi * radius / 10
+print("copies", len(copies), "positions", s, "ring gap %.3f" % gap)
+assert len(copies) == len(s) >= 3
+assert all(abs((b - a) / gap - 1) < 0.005 for a, b in zip(s, s[1:]))
+PY
+
+# Clone: every leaf but the prototype, every drop but the prototype becomes a <use>.
+inkscape_actions "$WORK/detected.svg" "$WORK/cloned.svg" "org.vecsym.clone.noprefs"
+uses=$(grep -o '<use' "$WORK/cloned.svg" | wc -l)
+[ "$uses" -eq 14 ] || fail "clone: $uses <use> elements, expected 14"
 echo "edit_inkscape: ok"
