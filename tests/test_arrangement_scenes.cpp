@@ -105,6 +105,21 @@ const std::map<std::string, Maker>& makers() {
          auto ids = g.place(motif(pick_motif(r)), along(c, 7, 40, 70, 30, 0.0, r.uniform(1.12, 1.18), true), e, 0);
          g.arrangements_.push_back({"scaled-proportional", ids, false, false});
        }},
+      {"merged",
+       [](GeneratedScene& g, Rng& r, Encoding e) {
+         // Two element types alternating along one path: one arrangement once merged (§4.7).
+         GuideCurve c = s_curve(Point(120, 500), 780, r.uniform(60, 120), r.uniform(-0.5, 0.5));
+         const int n = 5;
+         const double step = r.uniform(60, 70), start = 0.5 * (c.length() - (2 * n - 1) * step);
+         auto a = g.place(motif("leaf"), along(c, n, start, 2 * step, 40, 0.0), e, 0);
+         auto b = g.place(motif("drop"), along(c, n, start + step, 2 * step, 35, 0.0), e, 1);
+         std::vector<int> ids;
+         for (int k = 0; k < n; ++k) {
+           ids.push_back(a[std::size_t(k)]);
+           ids.push_back(b[std::size_t(k)]);
+         }
+         g.arrangements_.push_back({"merged", ids, false, false});
+       }},
       {"parallel-rows",
        [](GeneratedScene& g, Rng& r, Encoding e) {
          const double angle = r.uniform(-kPi, kPi), spacing = r.uniform(85, 105);
