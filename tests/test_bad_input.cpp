@@ -134,7 +134,7 @@ void require_document(const Run& r) {
   CHECK(r.err.empty());
   auto again = vecsym::load_document(r.out);
   INFO("output does not load: " << (again ? "" : again.error().message_));
-  CHECK(again.has_value());
+  CHECK(again.ok());
 }
 
 /// Correct handling for --format=json: exit 0, empty stderr, a JSON report.
