@@ -2,8 +2,8 @@
 # The README's two commands:
 #   bash tests/setup.sh example   install dependencies, build, run vecsym on the bundled example
 #   bash tests/setup.sh test      install dependencies, build, run the whole test suite (ctest)
-# Options through the environment: BUILD_DIR (default build), VECSYM_SANITIZE=1 adds an
-# ASan+UBSan build that runs the tests too.
+# Options through the environment: BUILD_DIR (default build); `test` also builds an ASan+UBSan
+# tree ($BUILD_DIR-asan) and runs the tests there (VECSYM_SANITIZE=0 skips that pass).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-test}
@@ -36,11 +36,15 @@ case "$mode" in
     ;;
   test)
     ctest --test-dir "$build" --output-on-failure -j"$jobs"
-    if [ "${VECSYM_SANITIZE:-0}" = 1 ]; then
-      cmake -S . -B "$build-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DVECSYM_SANITIZE=ON -DVECSYM_BENCH=OFF >/dev/null
+    # The same unit and end-to-end tests again in an ASan+UBSan build (issue 8), always: CI runs
+    # this command. -O1 with asserts on (no NDEBUG). Excluded: the benchmark smoke run (the
+    # sanitizer tree builds no benchmarks) and tests labelled slow. VECSYM_SANITIZE=0 skips it.
+    if [ "${VECSYM_SANITIZE:-1}" != 0 ]; then
+      cmake -S . -B "$build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" -DVECSYM_SANITIZE=ON -DVECSYM_BENCH=OFF >/dev/null
       cmake --build "$build-asan" -j"$jobs"
-      ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-        ctest --test-dir "$build-asan" --output-on-failure -j"$jobs" -LE slow
+      ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        ctest --test-dir "$build-asan" --output-on-failure -j"$jobs" -LE slow -E '^e2e:bench_smoke$'
     fi
     ;;
   *) echo "usage: bash tests/setup.sh example|test" >&2; exit 2 ;;
