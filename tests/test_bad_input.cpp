@@ -255,6 +255,10 @@ TEST_CASE("bad input: non-UTF-8 bytes are kept byte for byte") {
   require_document(cleared);
   CHECK(cleared.out == read_file(bad("non_utf8.svg")));
   require_edit_is_safe(bad("non_utf8.svg"));
+  // Regression (fuzzer): the JSON report of a document with non-UTF-8 ids aborted in
+  // nlohmann::json::dump; invalid bytes now become U+FFFD.
+  auto report = require_report(run({"detect", "--format=json", bad("non_utf8.svg").string()}));
+  CHECK(report["elements"].size() == 2);
 }
 
 TEST_CASE("bad input: a UTF-8 byte order mark") {

@@ -169,6 +169,10 @@ json make_report(const Detection& d, const DetectOptions& options, const ReportO
   return report;
 }
 
-std::string dump_report(const json& report) { return report.dump(2) + "\n"; }
+// Ids and labels come from the document as bytes; invalid UTF-8 (a Latin-1 document) becomes
+// U+FFFD instead of throwing (found by the fuzzer: `detect --format=json` aborted).
+std::string dump_report(const json& report) {
+  return report.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+}
 
 }  // namespace vecsym
