@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/files.h"
 #include "colour.h"
 #include "vecsym/options.h"
 
@@ -23,20 +24,11 @@ struct Run {
 };
 
 fs::path scratch() {
-  static fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("vecsym_test_cli_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = vecsym::testing::scratch_dir("vecsym_test_cli_");
   return dir;
 }
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using vecsym::testing::read_file;
 
 fs::path write_file(const std::string& name, const std::string& bytes) {
   fs::path p = scratch() / name;

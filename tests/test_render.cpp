@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/files.h"
 #include "clear.h"
 #include "support/canonical.h"
 #include "svg_write.h"
@@ -41,20 +42,11 @@ const char* kDrawings[] = {
 };
 
 fs::path scratch() {
-  static fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("vecsym_test_render_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = vecsym::testing::scratch_dir("vecsym_test_render_");
   return dir;
 }
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using vecsym::testing::read_file;
 
 void write_file(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
 
