@@ -120,9 +120,7 @@ TEST_CASE("a heart's own mirror axis is found", "[symmetry]") {
   }
 }
 
-// Known failing (issue 2 open): recall misses on leaf trial 2 and hook trial 1. Tagged
-// [!mayfail] so it runs and reports without blocking CI; remove the tag when it passes.
-TEST_CASE("a motif and its transformed copy: the applied transform is reported", "[symmetry][!mayfail]") {
+TEST_CASE("a motif and its transformed copy: the applied transform is reported", "[symmetry]") {
   Rng rng(11);
   for (const std::string name : {"leaf", "hook", "drop", "paisley", "bolt"}) {
     for (int trial = 0; trial < 3; ++trial) {
@@ -192,9 +190,7 @@ TEST_CASE("rotating or scaling the whole scene transforms the result the same wa
   }
 }
 
-// Known failing (issue 2 open): n = 4 is not found (every other n from 2 to 12 is). Tagged
-// [!mayfail] so it runs and reports without blocking CI; remove the tag when it passes.
-TEST_CASE("rotation order n = 2…12", "[symmetry][!mayfail]") {
+TEST_CASE("rotation order n = 2…12", "[symmetry]") {
   for (int n = 2; n <= 12; ++n) {
     INFO("n = " << n);
     const Point centre(400, 300);

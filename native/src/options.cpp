@@ -64,6 +64,8 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"min-support-length", "least verified arc length, fraction of scene size",
                &o.symmetry_.min_support_length_});
   v(OptionInfo{"min-score", "least verification score of a symmetry", &o.symmetry_.min_score_});
+  v(OptionInfo{"min-shape-share", "least covered share of a shape's arc length for it to count in a score",
+               &o.symmetry_.min_shape_share_});
   v(OptionInfo{"max-order", "largest rotation order tried", &o.symmetry_.max_order_});
   v(OptionInfo{"order-tolerance", "angle tolerance in degrees for rotation orders",
                &o.symmetry_.order_tolerance_deg_});
@@ -78,7 +80,7 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"gap-angle", "largest angle in degrees between an end tangent and a bridged gap",
                &o.element_.gap_angle_});
   // Arrangements (§4.4-4.7).
-  v(OptionInfo{"cluster-window", "distance-space mean-shift window, fraction of scene size (paper: 1/10)",
+  v(OptionInfo{"cluster-window", "distance-space mean-shift window, fraction of the distance (paper: 1/10)",
                &o.arrangement_.cluster_window_});
   v(OptionInfo{"spacing-tolerance", "relative tolerance on spacing", &o.arrangement_.distance_tolerance_});
   v(OptionInfo{"min-elements", "fewest elements in an arrangement", &o.arrangement_.min_elements_});

@@ -7,6 +7,8 @@
 #include <map>
 #include <numeric>
 
+#include <Eigen/Dense>
+
 #include "mean_shift.h"
 #include "sample_index.h"
 #include "transform_fit.h"
@@ -15,6 +17,8 @@ namespace vecsym {
 namespace {
 
 constexpr double kDeg = 180.0 / kPi;
+/// Weight of the point-to-point error against the point-to-plane one in refits.
+constexpr double kPointToPoint = 0.05;
 
 /// Canonical parameters of a symmetry (one parametrisation per transformation space, §3).
 struct Params {
@@ -355,42 +359,56 @@ class Detector {
       }
   }
 
-  /// Refit T of the candidate's type to the patch correspondences (sample ↦ foot point).
-  Affine refit(SymmetryType type, const std::vector<std::uint32_t>& a, const std::vector<Point>& foot,
-               const Affine& current) const {
-    std::vector<Point> from;
-    std::vector<double> w;
-    for (std::uint32_t i : a) {
-      from.push_back(s_.point(i));
-      w.push_back(s_.weight_[i]);
+  /// Refit T of the candidate's type to the patch correspondences (sample a_k ↦ foot point on
+  /// the curve through sample b_k). Point-to-plane (Chen & Medioni): the mapped samples may slide
+  /// along the curves, so one Gauss–Newton step removes the error that point-to-point fits to
+  /// closest points only shrink slowly (a turn along a motif's long side). A small share of the
+  /// point-to-point error keeps the step defined on straight patches. T is composed with a small
+  /// similarity Δ about the centroid of the mapped samples: x ↦ x + α·⊥(x − c) + β·(x − c) + δ
+  /// (β only for scalings, α not for translations); reflections are then made pure again.
+  Affine refit(SymmetryType type, const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b,
+               const std::vector<Point>& foot, const Affine& current) const {
+    if (a.size() < 3) return current;
+    const bool turn = type != SymmetryType::kTranslation, grow = type == SymmetryType::kScaling;
+    Point c(0, 0);
+    double ws = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      c += s_.weight_[a[k]] * (s_.point(a[k]) * current);
+      ws += s_.weight_[a[k]];
     }
-    if (from.size() < 3) return current;
-    switch (type) {
-      case SymmetryType::kTranslation: {
-        Point sum(0, 0);
-        double ws = 0;
-        for (std::size_t k = 0; k < from.size(); ++k) {
-          sum += (foot[k] - from[k]) * w[k];
-          ws += w[k];
-        }
-        return ws > 0 ? Affine(Geom::Translate(sum / ws)) : current;
-      }
-      case SymmetryType::kReflection: {
-        TransformFit fit = fit_similarity(from, foot, true, false, w);
-        if (!fit.ok_) return current;
-        Params p = params_of(type, fit.transform_, ref_);  // drops any glide component
-        return transform_of(p, ref_);
-      }
-      case SymmetryType::kRotation: {
-        TransformFit fit = fit_similarity(from, foot, false, false, w);
-        return fit.ok_ ? fit.transform_ : current;
-      }
-      case SymmetryType::kScaling: {
-        TransformFit fit = fit_similarity(from, foot, false, true, w);
-        return fit.ok_ ? fit.transform_ : current;
-      }
+    if (!(ws > 0)) return current;
+    c /= ws;
+    // Parameters (δx, δy, α, β); unknowns not in the family stay 0.
+    Eigen::Matrix4d ata = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d atb = Eigen::Vector4d::Zero();
+    auto row = [&](const Eigen::Vector4d& j, double r, double w) {
+      ata += w * j * j.transpose();
+      atb -= w * j * r;
+    };
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const double w = s_.weight_[a[k]];
+      const Point m = s_.point(a[k]) * current, d = m - c, e = m - foot[k];
+      const Point perp(-d[Geom::Y], d[Geom::X]);
+      const Point n = s_.normal(b[k]);
+      row({n[Geom::X], n[Geom::Y], Geom::dot(n, perp), Geom::dot(n, d)}, Geom::dot(n, e), w);
+      for (int axis = 0; axis < 2; ++axis)
+        row({axis == 0 ? 1.0 : 0.0, axis == 1 ? 1.0 : 0.0, perp[axis], d[axis]}, e[axis],
+            kPointToPoint * w);
     }
-    return current;
+    for (int p = 2; p < 4; ++p)
+      if ((p == 2 && !turn) || (p == 3 && !grow)) {
+        ata.row(p).setZero();
+        ata.col(p).setZero();
+        ata(p, p) = 1.0;
+        atb[p] = 0.0;
+      }
+    const Eigen::Vector4d x = ata.ldlt().solve(atb);
+    if (!x.allFinite() || 1 + x[3] <= 0) return current;
+    const Affine delta = Geom::Translate(-c) * Geom::Rotate(x[2]) * Geom::Scale(1 + x[3]) *
+                         Geom::Translate(c + Point(x[0], x[1]));
+    const Affine t = current * delta;
+    if (type == SymmetryType::kReflection) return transform_of(params_of(type, t, ref_), ref_);  // no glide
+    return t;
   }
 
   /// Verify a mode: grow, refit, regrow; fill patches, score and final parameters.
@@ -409,7 +427,7 @@ class Detector {
     for (double tol : schedule) {
       grow(t, tol, c.seeds_, a, b, foot);
       if (a.size() < 3) return false;
-      t = refit(type, a, foot, t);
+      t = refit(type, a, b, foot, t);
     }
     grow(t, tight_, c.seeds_, a, b, foot);
     c.transform_ = t;
@@ -424,31 +442,38 @@ class Detector {
   /// group_shapes), the mean of both sides' covered fractions of arc length (side b measured
   /// through the map, so a scaled copy counts its full length). Per shape, not per node:
   /// instances written as subpaths of one path still count in full, while a single stroke of a
-  /// motif that happens to be symmetric does not make the motif symmetric.
+  /// motif that happens to be symmetric does not make the motif symmetric. A shape touched on
+  /// less than min_shape_share_ of its length is a crossing the image passes (a scaled copy
+  /// drawn over the original), not a part of the patch: it counts on neither side.
   bool score(Candidate& c) {
     const double scale = similarity_scale(c.transform_);
-    double length_a = 0.0, moved = 0.0;
-    std::vector<std::size_t> curves_a, curves_b;
+    std::map<std::size_t, double> covered_a, covered_b;  // shape -> covered arc length
+    double moved = 0.0, length = 0.0;
     for (std::size_t k = 0; k < c.a_.size(); ++k) {
-      length_a += s_.weight_[c.a_[k]];
-      moved += s_.weight_[c.a_[k]] * Geom::L2(s_.point(c.a_[k]) * c.transform_ - s_.point(c.a_[k]));
-      curves_a.push_back(shape_[curve_of(c.a_[k])]);
-      curves_b.push_back(shape_[curve_of(c.b_[k])]);
+      const double w = s_.weight_[c.a_[k]];
+      length += w;
+      moved += w * Geom::L2(s_.point(c.a_[k]) * c.transform_ - s_.point(c.a_[k]));
+      covered_a[shape_[curve_of(c.a_[k])]] += w;
+      covered_b[shape_[curve_of(c.b_[k])]] += scale * w;
     }
-    auto total = [&](std::vector<std::size_t>& curves) {
-      std::sort(curves.begin(), curves.end());
-      curves.erase(std::unique(curves.begin(), curves.end()), curves.end());
-      double sum = 0.0;
-      for (std::size_t n : curves) sum += shape_length_[n];
-      return sum;
+    auto fraction = [&](const std::map<std::size_t, double>& covered, double& touched) {
+      double hit = 0.0, total = 0.0;
+      for (const auto& [shape, l] : covered) {
+        if (l < o_.min_shape_share_ * shape_length_[shape]) continue;
+        hit += l;
+        total += shape_length_[shape];
+      }
+      touched = hit;
+      return total > 0 ? std::min(1.0, hit / total) : 0.0;
     };
-    const double total_a = total(curves_a), total_b = total(curves_b);
-    if (!(total_a > 0) || !(total_b > 0) || !(length_a > 0)) return false;
+    double length_a = 0.0, length_b = 0.0;
+    const double fa = fraction(covered_a, length_a), fb = fraction(covered_b, length_b);
+    if (!(length_a > 0) || !(length_b > 0)) return false;
     c.length_ = length_a;
-    c.score_ = 0.5 * (std::min(1.0, length_a / total_a) + std::min(1.0, scale * length_a / total_b));
+    c.score_ = 0.5 * (fa + fb);
     // A map that hardly moves its patch is the identity within tolerance (e.g. a round shape
     // turned by a few degrees): trivial.
-    if (moved / length_a < o_.min_displacement_ * size_) return false;
+    if (moved / length < o_.min_displacement_ * size_) return false;
     return c.length_ >= o_.min_support_length_ * size_ && c.score_ >= o_.min_score_;
   }
 

@@ -113,7 +113,7 @@ void detect_unwarped(Detection& d, const DetectOptions& options) {
         e.bbox_ = *box;
         e.frame_.angle_deg_ = ue.frame_.angle_deg_ + tangent_angle_deg(frame, ue.centroid_.x());
         auto [cls, inserted] = class_map.emplace(ue.class_, d.elements_.classes_.size());
-        if (inserted) d.elements_.classes_.push_back({{}, d.elements_.elements_.size()});
+        if (inserted) d.elements_.classes_.push_back({{}, d.elements_.elements_.size(), false, Affine::identity()});
         e.class_ = cls->second;
         d.elements_.classes_[e.class_].elements_.push_back(d.elements_.elements_.size());
         known.emplace(key, d.elements_.elements_.size());

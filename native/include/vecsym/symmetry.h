@@ -57,6 +57,9 @@ struct SymmetryOptions {
   /// Score below which a candidate is rejected (default 0.9): the mean covered fraction of the
   /// arc length of the source nodes on both sides of the patches.
   double min_score_ = 0.9;
+  /// A shape enters the score only when the patches cover at least this share of its arc length
+  /// (default 0.1): the few samples where an image crosses another shape are not support.
+  double min_shape_share_ = 0.1;
   /// Candidates that move their patch by less than this on average (fraction of scene size,
   /// default 0.01) are the identity within tolerance and are dropped.
   double min_displacement_ = 0.01;
