@@ -203,32 +203,8 @@ TEST_CASE("arrangements end to end on generated scenes") {
               10.0 * false_total / scenes, worst);
   for (const auto& [category, t] : tally) {
     INFO(category);
-    if (category.rfind("scaled-", 0) == 0) continue;  // checked in the [!mayfail] case below
     CHECK(t.recovered >= 0.9 * t.truth);
   }
   CHECK(false_total * 10 <= scenes);
   CHECK(worst <= 0.01);
-}
-
-// Known short of issue 3's 90% (issue 3 open): elements scaled along a path are recovered in
-// 80% (constant spacing) and 60% (proportional spacing) of scenes. Runs and prints, does not
-// block CI; fold back into the case above when it passes.
-TEST_CASE("arrangements end to end: scaled elements", "[!mayfail][evaluation]") {
-  for (const auto& [category, make] : makers()) {
-    if (category.rfind("scaled-", 0) != 0) continue;
-    int truth = 0, recovered = 0;
-    for (int s = 0; s < kScenes; ++s) {
-      Rng rng(std::uint64_t(1000 + s) * 31 + std::hash<std::string>{}(category) % 1000);
-      GeneratedScene g;
-      g.jitter_ = 0.003;
-      g.jitter_seed_ = std::uint64_t(s + 1);
-      make(g, rng, kEncodings[std::size_t(s) % kEncodings.size()]);
-      finish(g, rng);
-      const ArrangementScore score = score_arrangements(g, run_detect(g.svg()));
-      truth += score.truth_;
-      recovered += score.recovered_;
-    }
-    INFO(category << ": " << recovered << "/" << truth);
-    CHECK(recovered >= 0.9 * truth);
-  }
 }

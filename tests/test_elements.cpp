@@ -151,3 +151,28 @@ TEST_CASE("a shape that repeats nowhere is no element") {
   const Detection d = run_detect(g.svg());
   CHECK(d.elements_.elements_.empty());
 }
+
+TEST_CASE("leaves scaled along a path keep their vein (paper §4.6)") {
+  // Steps of 1.08-1.16 match as rigid or with the rough scale of a curvature ratio; the element
+  // is still the outline and the vein, and its frame has the step's scale.
+  for (double step : {1.08, 1.12, 1.16}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      Rng rng(seed);
+      GeneratedScene g;
+      g.jitter_ = 0.003;
+      g.jitter_seed_ = seed;
+      GuideCurve c = s_curve(Point(120, 500), 780, rng.uniform(60, 120), rng.uniform(-0.5, 0.5));
+      auto ids = g.place(motif("leaf"), along(c, 6, 40, 120, 30, 0.0, step), Encoding::kPaths, 0);
+      const Detection d = run_detect(g.svg());
+      const Found f = check_instances(g, d, ids);
+      INFO("step " << step << " seed " << seed);
+      CHECK(f.found == f.truth);
+      CHECK(f.one_class == f.truth);
+      CHECK(f.frames_ok == f.truth);
+      for (int id : ids) {
+        const long e = nearest_element(d, g.elements_[std::size_t(id)].centroid_, 0.01 * d.scene_.size_);
+        if (e >= 0) CHECK(d.elements_.elements_[std::size_t(e)].ranges_.size() == 2);
+      }
+    }
+  }
+}

@@ -252,6 +252,66 @@ class ElementFinder {
     return std::abs(std::log(ratio / similarity_scale(t))) <= std::log1p(kLengthTolerance);
   }
 
+  /// Closest-point refit of t on `from`'s samples, a similarity with scale when `scaled`; the
+  /// number of samples that mapped in the last round goes to `used`, its rms residual to `rms`.
+  Affine closest_point_fit(const SampleSet& from_set, Affine t, bool scaled, std::size_t& used,
+                           double& rms) const {
+    used = 0;
+    rms = tol_;
+    for (int round = 0; round < kRefitRounds; ++round) {
+      std::vector<Point> from, to;
+      for (std::uint32_t k : from_set) {
+        std::uint32_t hit = 0;
+        Point foot;
+        if (index_.maps_onto(k, t, tol_, hit, foot)) {
+          from.push_back(s_.point(k));
+          to.push_back(foot);
+        }
+      }
+      const TransformFit fit = fit_similarity(from, to, is_mirrored(t), scaled);
+      if (!fit.ok_) break;
+      t = fit.transform_;
+      used = from.size();
+      rms = fit.rms_;
+    }
+    return t;
+  }
+
+  /// A start for fitting the map of curves a onto curves b with scale: the linear part of t
+  /// scaled to the ratio of their lengths (the size of the elements, §4.6), centroid onto centroid.
+  Affine length_scaled(const SampleSet& a, const SampleSet& b, const Affine& t) const {
+    const double s = length_of(b) / std::max(length_of(a), 1e-300);
+    Affine linear = t.withoutTranslation();
+    linear *= Geom::Scale(s / similarity_scale(t));
+    return Geom::Translate(-centroid_of(a)) * linear * Geom::Translate(centroid_of(b));
+  }
+
+  /// The map of the curve p onto q, refitted on all of p before the element's further curves
+  /// are tried (add_curves): a match's transform fits a neighbourhood, and is rigid for a pair
+  /// scaled by less than the rigid tolerance of matching, or has the rough scale of a ratio of
+  /// curvatures (§4.3). It maps the curve it was grown on, not the further curves (a leaf's vein
+  /// lands on the partner's outline). When the curves' lengths disagree with t's scale, the fit
+  /// is a similarity started from their ratio (the size of the elements, §4.6). t is kept when
+  /// the fit carries less of p.
+  Affine refined(const SampleSet& p, const SampleSet& q, const Affine& t) const {
+    const double ratio = length_of(q) / std::max(length_of(p), 1e-300);
+    const bool off = std::abs(std::log(ratio / similarity_scale(t))) > std::log1p(kScaledClass);
+    std::size_t used = 0;
+    double rms = 0.0;
+    const Affine fitted = closest_point_fit(p, off ? length_scaled(p, q, t) : t, off || is_scaled(t), used, rms);
+    return double(used) >= kCorrespondShare * double(p.size()) ? fitted : t;
+  }
+
+  /// The samples of element `e` on the runs that `hits` lie on.
+  SampleSet on_runs_of(std::size_t e, const SampleSet& hits) const {
+    std::set<std::uint32_t> runs;
+    for (std::uint32_t h : hits) runs.insert(s_.run_[h]);
+    SampleSet out;
+    for (std::uint32_t k : sets_[e])
+      if (runs.count(s_.run_[k])) out.push_back(k);
+    return out;
+  }
+
   /// Share of `set`'s samples that t carries onto samples of element `target`.
   double share_onto(const SampleSet& set, const Affine& t, std::size_t target) const {
     std::size_t ok = 0;
@@ -304,14 +364,18 @@ class ElementFinder {
       return;
     if (oj >= 0) {  // the partner exists: p must map onto it
       if (share_onto(p, t, std::size_t(oj)) < kCorrespondShare) return;
+      const Affine grown = t;  // the lengths are checked against the match's own scale
+      t = refined(p, on_runs_of(std::size_t(oj), hits), t);
       SampleSet none;
       add_curves(p, none, t, oj);
-      if (!lengths_agree(p, sets_[std::size_t(oj)], t)) return;
+      if (!lengths_agree(p, sets_[std::size_t(oj)], grown)) return;
       links_.push_back({add_element(p), std::size_t(oj), t});
       return;
     }
     SampleSet q = span(s_.run_[m.j_], hits);
     if (same_run && !apart_on_run(p, q)) return;
+    const Affine grown = t;  // the lengths are checked against the match's own scale
+    t = refined(p, q, t);
     add_curves(p, q, t, -1);
     // A curve mapped onto itself is a symmetry of one element, not a pair of elements.
     SampleSet common;
@@ -319,7 +383,7 @@ class ElementFinder {
     if (!common.empty()) return;
     for (std::uint32_t k : q)
       if (owner_[k] >= 0) return;  // overlaps an element already made
-    if (length_of(p) < options_.min_length_ * s_.scale_.scene_size_ || !lengths_agree(p, q, t)) return;
+    if (length_of(p) < options_.min_length_ * s_.scale_.scene_size_ || !lengths_agree(p, q, grown)) return;
     const std::size_t a = add_element(p);
     const std::size_t b = add_element(q);
     links_.push_back({a, b, t});
@@ -334,35 +398,13 @@ class ElementFinder {
   /// Least-squares refit of a correspondence's transform on the samples it carries, and how
   /// badly it fits: rms residual plus the tolerance times the share of samples it misses.
   std::pair<Affine, double> refit(const Link& link) const {
-    Affine t = link.t_;
-    if (is_scaled(t)) {
-      // A match's scale comes from a ratio of curvatures (§4.3) and is rough; the lengths of the
-      // two elements give it better. Start from that scale, the match's rotation, and the map
-      // of centroid onto centroid.
-      const double s = length_of(sets_[link.b_]) / std::max(length_of(sets_[link.a_]), 1e-300);
-      Affine linear = t.withoutTranslation();
-      linear *= Geom::Scale(s / similarity_scale(t));
-      const Point ca = centroid_of(sets_[link.a_]), cb = centroid_of(sets_[link.b_]);
-      t = Geom::Translate(-ca) * linear * Geom::Translate(cb);
-    }
+    // A match's scale comes from a ratio of curvatures (§4.3) and is rough; the lengths of the
+    // two elements give it better. Start from that scale, the match's rotation, and the map of
+    // centroid onto centroid.
+    const Affine start = is_scaled(link.t_) ? length_scaled(sets_[link.a_], sets_[link.b_], link.t_) : link.t_;
     std::size_t used = 0;
-    double rms = tol_;
-    for (int round = 0; round < kRefitRounds; ++round) {
-      std::vector<Point> from, to;
-      for (std::uint32_t k : sets_[link.a_]) {
-        std::uint32_t hit = 0;
-        Point foot;
-        if (index_.maps_onto(k, t, tol_, hit, foot)) {
-          from.push_back(s_.point(k));
-          to.push_back(foot);
-        }
-      }
-      const TransformFit fit = fit_similarity(from, to, is_mirrored(t), is_scaled(link.t_));
-      if (!fit.ok_) break;
-      t = fit.transform_;
-      used = from.size();
-      rms = fit.rms_;
-    }
+    double rms = 0.0;
+    const Affine t = closest_point_fit(sets_[link.a_], start, is_scaled(link.t_), used, rms);
     const double missed = 1.0 - double(used) / double(std::max<std::size_t>(sets_[link.a_].size(), 1));
     return {t, rms + tol_ * missed};
   }

@@ -41,6 +41,11 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
   }
   std::sort(sorted.begin(), sorted.end());
   constexpr double kCos30 = 0.8660254037844386;
+  // The curve passing closest wins, not the nearest sample: between two samples of a short
+  // stroke the image can lie nearer a sample of another curve. Candidates stop at a foot this
+  // close (a fraction of tol), the common case.
+  constexpr double kExact = 0.1;
+  double found = tol;
   for (const auto& [d, j] : sorted) {
     const bool corner = ((s_.flags_[i] | s_.flags_[j]) & kCornerFlag) != 0;
     if (!corner && nlen > 0 && std::abs(Geom::dot(n / nlen, s_.normal(j))) < kCos30) continue;
@@ -75,12 +80,13 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
       f = next;
     }
     best = Geom::L2(f - q);
-    if (best >= tol) continue;
+    if (best >= found) continue;
+    found = best;
     hit = j;
     foot = f;
-    return true;
+    if (found < kExact * tol) break;
   }
-  return false;
+  return found < tol;
 }
 
 }  // namespace vecsym

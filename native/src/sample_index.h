@@ -20,7 +20,8 @@ class SampleIndex {
   /// Does `t` map sample i onto the art? True when the curve through a nearby sample (its
   /// Hermite interpolant, Samples::point_along) passes within `tol` of t(p_i) and that sample's
   /// tangent line agrees with the mapped one (within 30°; corners exempt). `hit` is that sample
-  /// (nearest first, ties by index) and `foot` the closest point to t(p_i) on the curve.
+  /// (of the few nearest, the one whose curve passes closest; ties to the nearer sample, then by
+  /// index) and `foot` the closest point to t(p_i) on the curve.
   bool maps_onto(std::size_t i, const Affine& t, double tol, std::uint32_t& hit, Point& foot) const;
 
  private:
