@@ -99,16 +99,8 @@ class ElementFinder {
   SampleSet grow(std::uint32_t i, std::uint32_t j, Affine& t, SampleSet& hits) const {
     SampleSet p = grow_once(i, j, t, hits);
     for (int round = 0; round < kRefits && p.size() >= 3; ++round) {
-      std::vector<Point> from, to;
-      for (std::uint32_t k : p) {
-        std::uint32_t hit = 0;
-        Point foot;
-        if (index_.maps_onto(k, t, tol_, hit, foot)) {
-          from.push_back(s_.point(k));
-          to.push_back(foot);
-        }
-      }
-      const TransformFit fit = fit_similarity(from, to, is_mirrored(t), is_scaled(t));
+      std::size_t used = 0;
+      const TransformFit fit = fit_on(p, t, is_scaled(t), used);
       if (!fit.ok_) break;
       SampleSet again_hits;
       SampleSet again = grow_once(i, j, fit.transform_, again_hits);
@@ -252,26 +244,33 @@ class ElementFinder {
     return std::abs(std::log(ratio / similarity_scale(t))) <= std::log1p(kLengthTolerance);
   }
 
-  /// Closest-point refit of t on `from`'s samples, a similarity with scale when `scaled`; the
-  /// number of samples that mapped in the last round goes to `used`, its rms residual to `rms`.
-  Affine closest_point_fit(const SampleSet& from_set, Affine t, bool scaled, std::size_t& used,
-                           double& rms) const {
+  /// One closest-point fit of t's kind (a similarity with scale when `scaled`) of the samples of
+  /// `set` that t maps onto the art to their foot points; `used` is how many mapped.
+  TransformFit fit_on(const SampleSet& set, const Affine& t, bool scaled, std::size_t& used) const {
+    std::vector<Point> from, to;
+    for (std::uint32_t k : set) {
+      std::uint32_t hit = 0;
+      Point foot;
+      if (index_.maps_onto(k, t, tol_, hit, foot)) {
+        from.push_back(s_.point(k));
+        to.push_back(foot);
+      }
+    }
+    used = from.size();
+    return fit_similarity(from, to, is_mirrored(t), scaled);
+  }
+
+  /// kRefitRounds closest-point fits of t on `set`; the samples that mapped in the last round
+  /// go to `used`, its rms residual to `rms`.
+  Affine closest_point_fit(const SampleSet& set, Affine t, bool scaled, std::size_t& used, double& rms) const {
     used = 0;
     rms = tol_;
     for (int round = 0; round < kRefitRounds; ++round) {
-      std::vector<Point> from, to;
-      for (std::uint32_t k : from_set) {
-        std::uint32_t hit = 0;
-        Point foot;
-        if (index_.maps_onto(k, t, tol_, hit, foot)) {
-          from.push_back(s_.point(k));
-          to.push_back(foot);
-        }
-      }
-      const TransformFit fit = fit_similarity(from, to, is_mirrored(t), scaled);
+      std::size_t mapped = 0;
+      const TransformFit fit = fit_on(set, t, scaled, mapped);
       if (!fit.ok_) break;
       t = fit.transform_;
-      used = from.size();
+      used = mapped;
       rms = fit.rms_;
     }
     return t;
