@@ -14,7 +14,7 @@ namespace {
 
 Expected<CommandResult> run_brush(const BrushDocumentOptions& options, const std::string& input,
                                   const CommonOptions& common) {
-  auto loaded = load_input(input);
+  auto loaded = load_input(input, common);
   if (!loaded) return loaded.error();
   Document document = *loaded;
   // The path is found before any detection, which might tag it, and is not detected in.

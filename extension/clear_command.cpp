@@ -1,6 +1,7 @@
 // `vecsym clear`: give back the document as it was before detect (clear.h).
 #include "clear.h"
 #include "command.h"
+#include "detect_first.h"
 #include "svg_write.h"
 #include "vecsym/document.h"
 
@@ -9,13 +10,9 @@ namespace vecsym {
 Command clear_command() {
   return Command{"clear", "remove the overlay and everything vecsym added; ungroup vecsym's groups",
                  [](CLI::App&) -> CommandAction {
-                   return [](const std::string& input, const CommonOptions&) -> Expected<CommandResult> {
-                     auto loaded = load_document(input);
-                     if (!loaded) {
-                       Error e = loaded.error();
-                       e.message_ = "cannot read document: " + e.message_;
-                       return e;
-                     }
+                   return [](const std::string& input, const CommonOptions& common) -> Expected<CommandResult> {
+                     auto loaded = load_input(input, common);
+                     if (!loaded) return loaded.error();
                      Document document = *loaded;
                      ClearResult cleared = clear_tagging(document.xml_mutable());
                      CommandResult result;

@@ -17,6 +17,8 @@ namespace {
 
 constexpr const char* kArgFile = "--arg-file";
 constexpr const char* kCommand = "--command";
+/// Largest --arg-file read: a list of parameters, never a document.
+constexpr std::size_t kMaxArgFileBytes = 1u << 20;
 
 /// The value of `--name=value` or `--name value` at args[i] (advancing i past a separate
 /// value); nullopt when args[i] is not that option.
@@ -39,7 +41,7 @@ Expected<std::vector<std::string>> normalize_arguments(std::vector<std::string> 
       expanded.push_back(args[i]);
       continue;
     }
-    auto bytes = read_input(*path);
+    auto bytes = read_input(*path, kMaxArgFileBytes);
     if (!bytes) return Error{"cannot read argument file: " + bytes.error().message_};
     std::istringstream lines(*bytes);
     for (std::string line; std::getline(lines, line);) {
@@ -112,6 +114,9 @@ int run_cli(int argc, char** argv) {
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     sub->add_flag("--verbose", common.verbose_,
                   "print a one-line summary to stderr (default: false)");
+    sub->add_option("--max-input-mb", common.max_input_mb_,
+                    "largest document read, in MiB (default: " + std::to_string(common.max_input_mb_) + ")")
+        ->check(CLI::Range(std::size_t{1}, std::size_t{4096}));
     sub->add_option("input", inputs, "SVG file; '-' or none: standard input");
     actions.emplace_back(sub, c.setup_(*sub));
   }
@@ -143,7 +148,7 @@ int run_cli(int argc, char** argv) {
   }
 
   // The input is the last positional argument (unknown options may leave values before it).
-  auto input = read_input(inputs.empty() ? std::string("-") : inputs.back());
+  auto input = read_input(inputs.empty() ? std::string("-") : inputs.back(), common.max_input_bytes());
   if (!input) {
     print_stderr_line(error_line(Error{"cannot read input: " + input.error().message_}));
     return kExitError;

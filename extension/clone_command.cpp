@@ -13,7 +13,7 @@ namespace {
 
 Expected<CommandResult> run_clone(const CloneDocumentOptions& options, const std::string& input,
                                   const CommonOptions& common) {
-  auto loaded = load_input(input);
+  auto loaded = load_input(input, common);
   if (!loaded) return loaded.error();
   Document document = *loaded;
   CloneSummary summary;

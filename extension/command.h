@@ -18,6 +18,10 @@ struct CommonOptions {
   std::vector<std::string> ids_;
   /// `--verbose`: a one-line summary on stderr (off by default: Inkscape shows stderr in a dialog).
   bool verbose_ = false;
+  /// `--max-input-mb`: largest document read, in MiB (default 256). Larger input is an error, read
+  /// no further than one byte past the limit.
+  std::size_t max_input_mb_ = 256;
+  std::size_t max_input_bytes() const { return max_input_mb_ << 20; }
 };
 
 struct CommandResult {

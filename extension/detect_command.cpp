@@ -5,6 +5,7 @@
 #include "clear.h"
 #include "colour.h"
 #include "command.h"
+#include "detect_first.h"
 #include "io.h"
 #include "option_table.h"
 #include "svg_write.h"
@@ -40,12 +41,8 @@ std::string summary(const Detection& d, const TagSummary& t, bool svg) {
 
 Expected<CommandResult> run_detect(const DetectState& state, const std::string& input,
                                    const CommonOptions& common) {
-  auto loaded = load_document(input);
-  if (!loaded) {
-    Error e = loaded.error();
-    e.message_ = "cannot read document: " + e.message_;
-    return e;
-  }
+  auto loaded = load_input(input, common);
+  if (!loaded) return loaded.error();
   Document document = *loaded;
   // Earlier tagging goes first: re-running replaces it, and the overlay is not artwork.
   ClearResult cleared = clear_tagging(document.xml_mutable());

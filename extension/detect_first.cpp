@@ -17,8 +17,10 @@ std::vector<std::string> detect_and_tag(Document& document, const std::vector<st
   return options.scan_.ids_;
 }
 
-Expected<Document> load_input(const std::string& input) {
-  auto loaded = load_document(input);
+Expected<Document> load_input(const std::string& input, const CommonOptions& common) {
+  LoadOptions options;
+  options.max_bytes_ = common.max_input_bytes();
+  auto loaded = load_document(input, options);
   if (!loaded) {
     Error e = loaded.error();
     e.message_ = "cannot read document: " + e.message_;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "command.h"
 #include "vecsym/document.h"
 #include "vecsym/error.h"
 
@@ -13,8 +14,9 @@ namespace vecsym {
 /// for no ids) and tag the document. Returns the selection carried over to the new tagging.
 std::vector<std::string> detect_and_tag(Document& document, const std::vector<std::string>& ids);
 
-/// The document of a command's input, with "cannot read document: " before a load error.
-Expected<Document> load_input(const std::string& input);
+/// The document of a command's input, with "cannot read document: " before a load error; the
+/// size limit is `common.max_input_bytes()`.
+Expected<Document> load_input(const std::string& input, const CommonOptions& common);
 
 /// Run `step(ids)` (an Expected<int> count of things done); when it did nothing, detect in the
 /// selection and run it again on the carried-over selection. When the selected objects alone

@@ -18,7 +18,7 @@ struct EditState {
 
 Expected<CommandResult> run_edit(const EditState& state, const std::string& input,
                                  const CommonOptions& common) {
-  auto loaded = load_input(input);
+  auto loaded = load_input(input, common);
   if (!loaded) return loaded.error();
   Document document = *loaded;
   EditDocumentOptions options = state.options_;

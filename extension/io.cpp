@@ -8,14 +8,15 @@
 namespace vecsym {
 namespace {
 
-Expected<std::string> read_stream(std::FILE* f, const std::string& name) {
+Expected<std::string> read_stream(std::FILE* f, const std::string& name, std::size_t max_bytes) {
+  const std::size_t limit = max_bytes + 1;
   std::string bytes;
   char buffer[1 << 16];
   while (true) {
     std::size_t n = std::fread(buffer, 1, sizeof buffer, f);
     bytes.append(buffer, n);
-    if (bytes.size() > kMaxInputBytes) {
-      bytes.resize(kMaxInputBytes);
+    if (bytes.size() > limit) {
+      bytes.resize(limit);
       break;
     }
     if (n < sizeof buffer) {
@@ -28,11 +29,11 @@ Expected<std::string> read_stream(std::FILE* f, const std::string& name) {
 
 }  // namespace
 
-Expected<std::string> read_input(const std::string& path) {
-  if (path.empty() || path == "-") return read_stream(stdin, "standard input");
+Expected<std::string> read_input(const std::string& path, std::size_t max_bytes) {
+  if (path.empty() || path == "-") return read_stream(stdin, "standard input", max_bytes);
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return Error{path + ": " + std::strerror(errno)};
-  auto result = read_stream(f, path);
+  auto result = read_stream(f, path, max_bytes);
   std::fclose(f);
   return result;
 }

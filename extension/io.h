@@ -9,11 +9,10 @@
 
 namespace vecsym {
 
-/// Largest input read (bytes); the loader has its own limit, this one stops reading stdin early.
-constexpr std::size_t kMaxInputBytes = (256u << 20) + 1;
-
-/// The bytes of `path`, or of stdin when `path` is empty or "-".
-Expected<std::string> read_input(const std::string& path);
+/// The bytes of `path`, or of stdin when `path` is empty or "-": at most `max_bytes` + 1, so that
+/// the loader's own limit (LoadOptions::max_bytes_) sees the input is too large without reading
+/// all of it.
+Expected<std::string> read_input(const std::string& path, std::size_t max_bytes);
 
 /// Write `bytes` to `path` (replacing it). An Error says why not.
 Expected<bool> write_file(const std::string& path, std::string_view bytes);

@@ -425,7 +425,8 @@ TEST_CASE("bad input: <use> chains that multiply into millions of copies are bou
   CHECK(bounded["document"]["skipped"]["use_limit"].get<int>() >= 1);
 }
 
-// Limit: 256 MiB of input (larger input is an error); time and memory grow linearly with size.
+// Limit: --max-input-mb (default 256 MiB; larger input is an error); time and memory grow linearly
+// with size.
 TEST_CASE("bad input: a 50 MB document") {
   std::string doc = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10000 10000\">\n  <desc>";
   // Mostly text and metadata (what makes real documents big: embedded fonts, base64, comments),
@@ -445,6 +446,40 @@ TEST_CASE("bad input: a 50 MB document") {
   Run back = run({"clear", tagged.string()}, kBigSeconds);
   require_document(back);
   CHECK(vecsym::test::canonical_xml(back.out) == vecsym::test::canonical_xml(doc));
+}
+
+// Limit: --max-input-mb (default 256). Over it: the clear error, for every command, from a file
+// and from stdin; under it the same document is read.
+TEST_CASE("bad input: a document over --max-input-mb is refused, for every command") {
+  std::string doc = "<svg xmlns=\"http://www.w3.org/2000/svg\">\n  <desc>";
+  while (doc.size() < (3u << 20) / 2) doc += "lorem ipsum dolor sit amet ";
+  doc += "</desc>\n  " + triangle("t1", 0, 0) + "\n</svg>\n";
+  fs::path in = write_file("one_and_a_half_mb.svg", doc);
+  for (const char* command : {"detect", "clear", "edit", "brush", "clone"}) {
+    INFO(command);
+    Run over = run({command, "--max-input-mb=1", in.string()});
+    require_error(over, "cannot read document: document is larger than the limit of 1048576 bytes");
+  }
+  require_document(run({"detect", "--max-input-mb=2", in.string()}));
+  require_document(run({"clear", "--max-input-mb=2", in.string()}));
+}
+
+// Limit: --time-limit (default 30 s). A detection that reaches it stops after the step it is in,
+// exits 0 with empty stderr and a valid document and report, and names the stage it stopped at.
+TEST_CASE("bad input: a detection that reaches --time-limit stops early and says where") {
+  std::string doc = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 1000 1000\">\n";
+  for (int i = 0; i < 400; ++i) doc += "  " + triangle("t" + std::to_string(i), (i % 20) * 50.0, (i / 20) * 50.0) + "\n";
+  doc += "</svg>\n";
+  fs::path in = write_file("time_limit.svg", doc);
+  nlohmann::json cut = require_report(run({"detect", "--format=json", "--time-limit=0.000001", in.string()}));
+  REQUIRE(cut["document"].contains("stopped_at"));
+  const std::string stage = cut["document"]["stopped_at"].get<std::string>();
+  CHECK((stage == "sample" || stage == "match" || stage == "symmetry" || stage == "elements" ||
+         stage == "arrangements" || stage == "unwarp"));
+  CHECK(require_round_trip(in, kSmallSeconds, {"--time-limit=0.000001"}).size() > 0);
+  nlohmann::json full = require_report(run({"detect", "--format=json", "--time-limit=0", in.string()}));
+  CHECK_FALSE(full["document"].contains("stopped_at"));
+  CHECK(full["elements"].size() >= 400);
 }
 
 // --- Tagging and editing. ---

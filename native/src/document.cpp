@@ -48,8 +48,8 @@ Document Document::clone() const {
 
 Expected<Document> load_document(std::string_view bytes, const LoadOptions& options) {
   if (bytes.size() > options.max_bytes_) {
-    return Error{"document is " + std::to_string(bytes.size()) + " bytes, more than the limit of " +
-                     std::to_string(options.max_bytes_),
+    return Error{"document is larger than the limit of " + std::to_string(options.max_bytes_) +
+                     " bytes (vecsym --max-input-mb raises it)",
                  0, 0};
   }
   std::string_view content = bytes;

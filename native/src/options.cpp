@@ -14,6 +14,8 @@ void visit_all(Options& o, Visit&& v) {
                &o.unwarping_});
   v(OptionInfo{"unwarp-band", "half width of the straightened band, in element sizes",
                &o.unwarp_.band_});
+  v(OptionInfo{"time-limit", "seconds one detection may take before it stops early (0: no limit)",
+               &o.time_limit_});
   v(OptionInfo{"reflection", "look for mirror symmetries", &o.match_.reflection_});
   v(OptionInfo{"rotation", "look for rotational symmetries", &o.match_.rotation_});
   v(OptionInfo{"translation", "look for translational symmetries", &o.match_.translation_});

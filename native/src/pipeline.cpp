@@ -31,25 +31,40 @@ class StageClock {
 Detection detect(const Document& document, const DetectOptions& options) {
   Detection d;
   StageClock clock(d.timing_ms_);
+  const Deadline deadline = Deadline::after(options.time_limit_);
+  // Each stage runs only while there is time left; a stage that is not reached is named.
+  auto go_on = [&](const char* next) {
+    if (!deadline.expired()) return true;
+    if (d.stopped_at_.empty()) d.stopped_at_ = next;
+    return false;
+  };
   d.scene_ = scan(document, options.scan_);
   clock.lap("scan");
   if (d.scene_.curves_.empty() || !(d.scene_.size_ > 0)) {
     clock.finish();
     return d;
   }
-  d.samples_ = sample(d.scene_, options.sample_);
-  clock.lap("sample");
-  d.matches_ = match(d.samples_, options.match_);
-  clock.lap("match");
-  d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, options.symmetry_);
-  clock.lap("symmetry");
-  if (options.arrangements_) {
+  if (go_on("sample")) {
+    d.samples_ = sample(d.scene_, options.sample_);
+    clock.lap("sample");
+  }
+  if (go_on("match")) {
+    d.matches_ = match(d.samples_, options.match_);
+    clock.lap("match");
+  }
+  if (go_on("symmetry")) {
+    d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, options.symmetry_);
+    clock.lap("symmetry");
+  }
+  if (options.arrangements_ && go_on("elements")) {
     d.elements_ = find_elements(d.scene_, d.samples_, d.matches_, d.symmetries_, options.element_);
     clock.lap("elements");
-    d.arrangements_ = find_arrangements(d.elements_, options.arrangement_, d.scene_.size_);
-    clock.lap("arrangements");
-    if (options.unwarping_) {
-      detect_unwarped(d, options);
+    if (go_on("arrangements")) {
+      d.arrangements_ = find_arrangements(d.elements_, options.arrangement_, d.scene_.size_);
+      clock.lap("arrangements");
+    }
+    if (options.unwarping_ && go_on("unwarp")) {
+      detect_unwarped(d, options, deadline);
       clock.lap("unwarp");
     }
   }

@@ -48,7 +48,7 @@ double tangent_angle_deg(const PathFrame& frame, double s) {
 
 }  // namespace
 
-void detect_unwarped(Detection& d, const DetectOptions& options) {
+void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline& deadline) {
   const Scene& scene = d.scene_;
   const std::size_t primary = d.arrangements_.size();
   std::size_t next_id = primary;
@@ -57,6 +57,10 @@ void detect_unwarped(Detection& d, const DetectOptions& options) {
   for (std::size_t i = 0; i < d.elements_.elements_.size(); ++i) known.emplace(key_of(d.elements_.elements_[i]), i);
 
   for (std::size_t ai = 0; ai < primary; ++ai) {
+    if (deadline.expired()) {
+      d.stopped_at_ = "unwarp";
+      break;
+    }
     const Arrangement base = d.arrangements_[ai];  // copy: d.arrangements_ grows below
     if (base.path_.empty() || base.elements_.size() < 2) continue;
     double size = 0;

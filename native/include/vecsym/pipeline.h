@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "vecsym/arrangement.h"
+#include "vecsym/deadline.h"
 #include "vecsym/document.h"
 #include "vecsym/elements.h"
 #include "vecsym/matching.h"
@@ -27,6 +28,10 @@ struct DetectOptions {
   bool symmetries_ = true;     ///< report symmetries
   bool arrangements_ = true;   ///< find elements and arrangements
   bool unwarping_ = true;      ///< §4.8: detect again in the straightened space around each path
+  /// Wall-clock limit of one detection in seconds (default 30; 0: none). When it passes, detection
+  /// stops after the step it is in, keeps what it found and records where it stopped
+  /// (Detection::stopped_at_). Generous, so that normal drawings never reach it (issue 8).
+  double time_limit_ = 30.0;
 };
 
 struct Detection {
@@ -39,6 +44,8 @@ struct Detection {
   /// Wall time per stage in milliseconds ("scan", "sample", "match", "symmetry", "elements",
   /// "arrangements", "total").
   std::map<std::string, double> timing_ms_;
+  /// The stage that the time limit cut short ("" when detection ran to the end).
+  std::string stopped_at_;
 };
 
 Detection detect(const Document& document, const DetectOptions& options = {});
@@ -46,6 +53,7 @@ Detection detect(const Document& document, const DetectOptions& options = {});
 /// Paper §4.8, the last stage: for each arrangement found so far, straighten the band around
 /// its path, run sampling, matching, symmetries, elements and arrangements there, and append
 /// what is new (mapped back into the document) to `detection` with `unwarped_ = true`.
-void detect_unwarped(Detection& detection, const DetectOptions& options);
+/// Stops before the next path once `deadline` has passed (then stopped_at_ = "unwarp").
+void detect_unwarped(Detection& detection, const DetectOptions& options, const Deadline& deadline = {});
 
 }  // namespace vecsym
