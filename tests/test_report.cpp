@@ -11,6 +11,7 @@
 #include <2geom/path.h>
 
 #include "vecsym/options.h"
+#include "support/files.h"
 #include "vecsym/report.h"
 
 using namespace vecsym;
@@ -68,9 +69,10 @@ Detection sample_detection() {
 }
 
 bool validates(const std::string& text) {
-  // One file per call and process: ctest runs test cases in parallel.
+  // One file per call in this process's scratch directory: ctest runs test cases in parallel.
   static int calls = 0;
-  const std::string path = "test_report_out_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".json";
+  const std::string path =
+      (vecsym::testing::scratch_dir("vecsym_test_report_") / ("report_" + std::to_string(++calls) + ".json")).string();
   std::ofstream(path) << text;
   const std::string cmd = "/usr/bin/python3 " VECSYM_SOURCE_DIR "/tests/validate_report.py " + path;
   return std::system(cmd.c_str()) == 0;
