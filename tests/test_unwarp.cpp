@@ -48,7 +48,7 @@ TEST_CASE("unwarp: curves offset from an arc become straight lines in the band")
   scene.curves_.push_back({inner[0], 0, 0, false});
   // A far curve outside the band.
   scene.curves_.push_back({circle_curve(Point(500, 500), 100).as_path()[0], 0, 1, false});
-  Scene flat = unwarp_scene(scene, frame, 40, 2.0);
+  Scene flat = unwarp_scene(scene, frame, 40, 2.0, 30.0);
   REQUIRE(!flat.curves_.empty());
   for (const SceneCurve& c : flat.curves_) {
     CHECK(c.subpath_ == 0);

@@ -73,7 +73,9 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"element-min-fraction", "an element holds more than this fraction of its sequence (paper: 1/3)",
                &o.element_.min_fraction_});
   v(OptionInfo{"element-min-length", "shortest element, fraction of scene size", &o.element_.min_length_});
-  v(OptionInfo{"gap-distance", "bridge gaps up to this length, fraction of scene size (0: off)",
+  v(OptionInfo{"bridge-gaps", "treat open ends across short gaps as continuous for elements (paper §5-6)",
+               &o.element_.bridge_gaps_});
+  v(OptionInfo{"gap-distance", "longest gap bridged, fraction of scene size",
                &o.element_.gap_distance_});
   v(OptionInfo{"gap-angle", "largest angle in degrees between an end tangent and a bridged gap",
                &o.element_.gap_angle_});

@@ -3,8 +3,11 @@
 
 #include "vecsym/smooth_path.h"
 
+#include <2geom/transforms.h>
+
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
@@ -124,12 +127,107 @@ Point PathFrame::to_plane(Point q) const {
   return base + n * q.y();
 }
 
-Scene unwarp_scene(const Scene& scene, const PathFrame& frame, double band, double step) {
+namespace {
+
+/// Length-weighted centroid (Eq. 4) of curves, from points about `step` apart.
+Point curves_centroid(const std::vector<const SceneCurve*>& curves, double step) {
+  Point sum(0, 0);
+  double total = 0;
+  for (const SceneCurve* curve : curves)
+    for (const Geom::Curve& c : curve->path_) {
+      const double len = c.length(0.01 * step);
+      const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+      Point prev = c.pointAt(0);
+      for (int k = 1; k <= n; ++k) {
+        const Point q = c.pointAt(double(k) / n);
+        const double w = Geom::distance(prev, q);
+        sum += w * 0.5 * (prev + q);
+        total += w;
+        prev = q;
+      }
+    }
+  if (total > 0) return sum / total;
+  return curves.empty() ? Point(0, 0) : curves.front()->path_.initialPoint();
+}
+
+double extent(const Geom::OptRect& box) { return box ? std::max(box->width(), box->height()) : 0.0; }
+
+/// Groups of small curves whose boxes touch (the curves of one element: an outline and its
+/// veins), each no wider than `rigid_extent`; a touching cluster wider than that splits into
+/// its single curves. Curves wider than `rigid_extent` are in no group.
+std::vector<std::vector<std::size_t>> rigid_groups(const Scene& scene, double rigid_extent) {
+  std::vector<std::size_t> small;
+  std::vector<SegmentEntry> boxes;
+  for (std::size_t i = 0; i < scene.curves_.size(); ++i) {
+    const Geom::OptRect b = scene.curves_[i].path_.boundsFast();
+    if (!b || extent(b) > rigid_extent) continue;
+    boxes.emplace_back(BBox(BPoint(b->left(), b->top()), BPoint(b->right(), b->bottom())), i);
+    small.push_back(i);
+  }
+  bgi::rtree<SegmentEntry, bgi::rstar<16>> tree(boxes.begin(), boxes.end());
+  std::vector<std::size_t> parent(scene.curves_.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (const auto& [box, i] : boxes) {
+    std::vector<SegmentEntry> hits;
+    tree.query(bgi::intersects(box), std::back_inserter(hits));
+    for (const auto& hit : hits) {
+      const std::size_t a = root(i), b = root(hit.second);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::map<std::size_t, std::vector<std::size_t>> by_root;  // ordered: deterministic
+  for (std::size_t i : small) by_root[root(i)].push_back(i);
+  std::vector<std::vector<std::size_t>> out;
+  for (auto& [r, members] : by_root) {
+    Geom::Rect box = *scene.curves_[members.front()].path_.boundsFast();  // small curves have bounds
+    for (std::size_t i : members) box.unionWith(*scene.curves_[i].path_.boundsFast());
+    if (std::max(box.width(), box.height()) <= rigid_extent) {
+      out.push_back(members);
+    } else {
+      for (std::size_t i : members) out.push_back({i});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Scene unwarp_scene(const Scene& scene, const PathFrame& frame, double band, double step, double rigid_extent) {
   Scene out;
   out.nodes_ = scene.nodes_;
   out.viewbox_ = scene.viewbox_;
   out.size_ = scene.size_;
-  for (const SceneCurve& curve : scene.curves_) {
+  auto in_band = [&](Point q) { return std::abs(q.y()) <= band && q.x() >= -band && q.x() <= frame.length() + band; };
+  // Per curve: carried rigidly (with its move, or dropped outside the band) or mapped point by point.
+  enum class Carry { kPointwise, kRigid, kOutside };
+  std::vector<Carry> carry(scene.curves_.size(), Carry::kPointwise);
+  std::vector<Affine> moves(scene.curves_.size());
+  for (const std::vector<std::size_t>& group : rigid_groups(scene, rigid_extent)) {
+    // The curves of one element move as a whole: its centroid goes to (s, d), its orientation
+    // follows the tangent at s. Elements of an arrangement are not warped, only placed (§1).
+    std::vector<const SceneCurve*> curves;
+    for (std::size_t i : group) curves.push_back(&scene.curves_[i]);
+    const Point c = curves_centroid(curves, step);
+    const Point q = frame.to_straight(c);
+    const Point t = frame.tangent(q.x());
+    const Affine move = Geom::Translate(-c) * Geom::Rotate(Point(t.x(), -t.y())) * Geom::Translate(q);
+    for (std::size_t i : group) {
+      carry[i] = in_band(q) ? Carry::kRigid : Carry::kOutside;
+      moves[i] = move;
+    }
+  }
+  for (std::size_t ci = 0; ci < scene.curves_.size(); ++ci) {
+    if (carry[ci] == Carry::kOutside) continue;
+    if (carry[ci] == Carry::kRigid) {
+      const SceneCurve& curve = scene.curves_[ci];
+      out.curves_.push_back({curve.path_ * moves[ci], curve.node_, curve.subpath_, curve.closed_});
+      continue;
+    }
+    const SceneCurve& curve = scene.curves_[ci];
     // Dense points along the curve, mapped; runs of in-band points become curves.
     std::vector<Point> mapped;
     std::vector<bool> inside;
@@ -139,7 +237,7 @@ Scene unwarp_scene(const Scene& scene, const PathFrame& frame, double band, doub
       for (int k = mapped.empty() ? 0 : 1; k <= n; ++k) {
         Point q = frame.to_straight(c.pointAt(double(k) / n));
         mapped.push_back(q);
-        inside.push_back(std::abs(q.y()) <= band && q.x() >= -band && q.x() <= frame.length() + band);
+        inside.push_back(in_band(q));
       }
     }
     const bool all_inside = std::all_of(inside.begin(), inside.end(), [](bool b) { return b; });

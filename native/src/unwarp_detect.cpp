@@ -2,7 +2,9 @@
 // space are carried back into the document: elements by their sources, centroids and paths
 // through PathFrame::to_plane.
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "vecsym/pipeline.h"
@@ -12,6 +14,10 @@ namespace vecsym {
 namespace {
 
 using SourceKey = std::set<std::pair<std::size_t, int>>;
+
+/// A drawn curve within this many element sizes of every centroid is the curve an arrangement
+/// follows (drawn_path()).
+constexpr double kOnCurve = 0.5;
 
 SourceKey key_of(const Element& e) {
   SourceKey k;
@@ -30,6 +36,17 @@ Geom::OptRect source_bounds(const Scene& scene, const SourceKey& key) {
   return box;
 }
 
+/// Were all the curves of `key` carried into straightened space rigidly (unwarp_scene)? Stretches
+/// of longer curves are bent by the straightening; elements made of them are not the document's.
+bool carried_rigidly(const Scene& scene, const SourceKey& key, double rigid_extent) {
+  for (const SceneCurve& c : scene.curves_) {
+    if (!key.count({c.node_, c.subpath_})) continue;
+    const Geom::OptRect b = c.path_.boundsFast();
+    if (!b || std::max(b->width(), b->height()) > rigid_extent) return false;
+  }
+  return true;
+}
+
 /// The path of a straightened arrangement, carried back: points along it mapped to the plane.
 Geom::Path map_path_back(const Geom::Path& flat, const PathFrame& frame, double step) {
   std::vector<Point> pts;
@@ -44,6 +61,41 @@ Geom::Path map_path_back(const Geom::Path& flat, const PathFrame& frame, double 
 double tangent_angle_deg(const PathFrame& frame, double s) {
   Point t = frame.tangent(s);
   return std::atan2(t.y(), t.x()) / kDegree;
+}
+
+/// A drawn curve that the arrangement follows, e.g. the stem under its leaves: at least as long
+/// as most of the arrangement path and within `reach` of every centroid, the nearest such curve
+/// (rms distance) when there are several. The path through the centroids only approximates the
+/// curve the elements were placed along: it cuts corners, and where centroids sit ahead of their
+/// place along the tangent its normals tilt by that offset times the curvature, which shifts a
+/// row one or two element sizes away by tens of percent of its spacing. When the art draws the
+/// curve, §4.8 straightens along it.
+std::optional<Geom::Path> drawn_path(const Scene& scene, const std::vector<Point>& centroids, double path_length,
+                                     double reach, double step) {
+  std::optional<Geom::Path> best;
+  double best_rms = INFINITY;
+  for (const SceneCurve& c : scene.curves_) {
+    Geom::OptRect box = c.path_.boundsFast();
+    if (!box) continue;
+    box->expandBy(reach);
+    if (!std::all_of(centroids.begin(), centroids.end(), [&](Point p) { return box->contains(p); })) continue;
+    const PathFrame frame(c.path_, step);
+    if (frame.length() < 0.8 * path_length) continue;
+    double sum = 0, worst = 0;
+    for (Point p : centroids) {
+      const Point q = frame.to_straight(p);
+      const bool beyond = q.x() < 0 || q.x() > frame.length();
+      const double d = beyond ? INFINITY : std::abs(q.y());
+      worst = std::max(worst, d);
+      sum += d * d;
+    }
+    const double rms = std::sqrt(sum / double(centroids.size()));
+    if (worst <= reach && rms < best_rms) {
+      best_rms = rms;
+      best = c.path_;
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -64,19 +116,22 @@ void detect_unwarped(Detection& d, const DetectOptions& options) {
     size /= static_cast<double>(base.elements_.size());
     const double band = options.unwarp_.band_ * size;
     const double step = std::max(d.samples_.spacing_ * options.unwarp_.resolution_, 1e-9 * scene.size_);
-    const PathFrame frame(base.path_, step);
-
     // The band without the arrangement's own curves: they would only be found again.
     Scene source = scene;
     SourceKey own;
+    std::vector<Point> centroids;
     for (std::size_t e : base.elements_) {
       const Element& el = d.elements_.elements_[e];
+      centroids.push_back(el.centroid_);
       if (el.whole_subpaths_) for (const auto& k : key_of(el)) own.insert(k);
     }
     source.curves_.erase(std::remove_if(source.curves_.begin(), source.curves_.end(),
                                         [&](const SceneCurve& c) { return own.count({c.node_, c.subpath_}) > 0; }),
                          source.curves_.end());
-    Scene flat = unwarp_scene(source, frame, band, step);
+    const PathFrame centroid_frame(base.path_, step);
+    const std::optional<Geom::Path> drawn = drawn_path(source, centroids, centroid_frame.length(), kOnCurve * size, step);
+    const PathFrame frame = drawn ? PathFrame(*drawn, step) : centroid_frame;
+    Scene flat = unwarp_scene(source, frame, band, step, options.unwarp_.rigid_ * size);
     if (flat.curves_.empty()) continue;
 
     const Samples samples = sample(flat, options.sample_);
@@ -91,6 +146,10 @@ void detect_unwarped(Detection& d, const DetectOptions& options) {
       // Carry the elements back.
       std::vector<std::size_t> doc_elements;
       bool all_known = true;
+      const bool bent = std::any_of(f.elements_.begin(), f.elements_.end(), [&](std::size_t fe) {
+        return !carried_rigidly(scene, key_of(elements.elements_[fe]), options.unwarp_.rigid_ * size);
+      });
+      if (bent) continue;
       for (std::size_t fe : f.elements_) {
         const Element& ue = elements.elements_[fe];
         SourceKey key = key_of(ue);
@@ -113,7 +172,11 @@ void detect_unwarped(Detection& d, const DetectOptions& options) {
         e.bbox_ = *box;
         e.frame_.angle_deg_ = ue.frame_.angle_deg_ + tangent_angle_deg(frame, ue.centroid_.x());
         auto [cls, inserted] = class_map.emplace(ue.class_, d.elements_.classes_.size());
-        if (inserted) d.elements_.classes_.push_back({{}, d.elements_.elements_.size()});
+        if (inserted) {
+          ElementClass added;
+          added.prototype_ = d.elements_.elements_.size();
+          d.elements_.classes_.push_back(added);
+        }
         e.class_ = cls->second;
         d.elements_.classes_[e.class_].elements_.push_back(d.elements_.elements_.size());
         known.emplace(key, d.elements_.elements_.size());

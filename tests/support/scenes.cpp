@@ -132,6 +132,7 @@ std::vector<int> GeneratedScene::place(const Motif& m, const std::vector<Affine>
     elements_.push_back(e);
     const double amount = jitter_;  // control-point jitter in motif units
     Geom::PathVector local = jittered(m.paths_, amount, rng);
+    if (reshape_) local = reshape_(local, ids.back());
     switch (encoding) {
       case Encoding::kPaths:
         body_ += "<path id=\"" + new_id("p") + "\" style=\"" + style + "\" d=\"" + path_data(local * t) + "\"/>\n";
@@ -146,6 +147,22 @@ std::vector<int> GeneratedScene::place(const Motif& m, const std::vector<Affine>
       case Encoding::kUse:
         body_ += "<use id=\"" + new_id("u") + "\" href=\"#" + motif_def_id + "\" xlink:href=\"#" + motif_def_id +
                  "\" transform=\"" + matrix_attr(t) + "\"/>\n";
+        break;
+      case Encoding::kShapes:
+        for (const Geom::Path& sub : local * t) {
+          bool straight = true;
+          for (const Geom::Curve& c : sub) straight = straight && c.isLineSegment();
+          if (!straight) {
+            body_ += "<path id=\"" + new_id("p") + "\" style=\"" + style + "\" d=\"" + path_data(Geom::PathVector(sub)) + "\"/>\n";
+            continue;
+          }
+          std::string points = fmt(sub.initialPoint().x()) + "," + fmt(sub.initialPoint().y());
+          const std::size_t n = sub.closed() && sub.size() > 0 && Geom::are_near(sub.back().finalPoint(), sub.initialPoint())
+                                    ? sub.size() - 1 : sub.size();
+          for (std::size_t k = 0; k < n; ++k) points += " " + fmt(sub[k].finalPoint().x()) + "," + fmt(sub[k].finalPoint().y());
+          body_ += std::string(sub.closed() ? "<polygon" : "<polyline") + " id=\"" + new_id("s") + "\" style=\"" + style +
+                   "\" points=\"" + points + "\"/>\n";
+        }
         break;
       case Encoding::kNestedGroups: {
         // Split t into an outer translation and an inner linear part.

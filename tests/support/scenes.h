@@ -2,6 +2,7 @@
 /// Generated test scenes with ground truth (issues 2, 3, 5): motifs placed by known transforms,
 /// written as SVG in several encodings, plus the symmetries and arrangements they form.
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -50,6 +51,8 @@ enum class Encoding {
   kSubpaths,       ///< all instances of a group as subpaths of one <path>
   kUse,            ///< the motif in <defs>, instances as <use transform=…>
   kNestedGroups,   ///< each instance inside two nested transformed <g>
+  kShapes,         ///< straight subpaths as <polygon> (closed) or <polyline> (open), one per
+                   ///< subpath, coordinates transformed; curved subpaths as <path>
 };
 
 struct TruthElement {
@@ -92,6 +95,9 @@ struct GeneratedScene {
   /// Jitter control points of every later placement by this fraction of the motif size.
   double jitter_ = 0.0;
   std::uint64_t jitter_seed_ = 7;
+  /// Applied to each later instance's paths in the motif frame, after the jitter (e.g. cutting
+  /// gaps and shuffling subpaths, scenes_limits.h); the argument is the instance's truth index.
+  std::function<Geom::PathVector(const Geom::PathVector&, int)> reshape_;
 
   std::string svg() const;  ///< the whole document
 

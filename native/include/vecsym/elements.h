@@ -61,9 +61,12 @@ struct ElementOptions {
   double min_fraction_ = 1.0 / 3.0;
   /// Elements shorter than this fraction of the scene size are ignored (default 0.005).
   double min_length_ = 0.005;
-  /// Bridge gaps between open ends (issue "paper's limits"): distance as fraction of scene
-  /// size (0 disables) and the largest angle between end tangent and gap direction (degrees).
-  double gap_distance_ = 0.0;
+  /// Bridge short gaps between open curve ends (paper §5, §6; gaps.h): elements are found as
+  /// if bridged ends were continuous. Default on.
+  bool bridge_gaps_ = true;
+  /// Longest gap bridged, as a fraction of scene size (default 0.01, the paper's d_ε).
+  double gap_distance_ = 0.01;
+  /// Largest angle in degrees between an end's tangent and the gap it bridges (default 30).
   double gap_angle_ = 30.0;
 };
 

@@ -35,17 +35,27 @@ class PathFrame {
 };
 
 struct UnwarpOptions {
-  /// Half width of the band around the path whose curves are straightened, as a multiple of
-  /// the mean element size of the arrangement (default 1.5: about one element either side).
-  double band_ = 1.5;
+  /// Half width of the band around the path that is straightened, as a multiple of the mean
+  /// element size of the arrangement (default 2: a row whose elements are centred up to two
+  /// element sizes beside the path, Fig. 9). Element-sized curves take part when their centroid
+  /// lies in the band, longer curves with the stretches that do.
+  double band_ = 2.0;
+  /// Curves, and groups of curves whose boxes touch, up to this many element sizes across
+  /// (default 1.5) are carried into straightened space rigidly: centroid to (s, d), orientation
+  /// along the tangent at s. Pointwise straightening would stretch an element at distance d by
+  /// 1/(1 − κd) along the path and break its congruence with the others; the paper's elements
+  /// are "not warped, only their position and orientation is adjusted to follow the path" (§1).
+  double rigid_ = 1.5;
   /// Dense-point spacing used to carry curves into straightened space, as a fraction of the
   /// sample spacing (default 1/3).
   double resolution_ = 1.0 / 3.0;
 };
 
-/// The curves of `scene` within `band` of the path, carried into the path's straightened space
-/// as smooth curves (Catmull-Rom through dense mapped points). Curves keep node_ and subpath_;
-/// scene size and tolerances stay those of the input scene.
-Scene unwarp_scene(const Scene& scene, const PathFrame& frame, double band, double step);
+/// The curves of `scene` in the band of half width `band` around the path, carried into the
+/// path's straightened space (§4.8): curves and touching groups up to `rigid_extent` across move
+/// rigidly (see UnwarpOptions::rigid_), longer curves are mapped point by point (Catmull-Rom
+/// through dense mapped points `step` apart) and cut to the band. Curves keep node_ and
+/// subpath_; scene size and tolerances stay those of the input scene.
+Scene unwarp_scene(const Scene& scene, const PathFrame& frame, double band, double step, double rigid_extent);
 
 }  // namespace vecsym

@@ -1,0 +1,192 @@
+// Gap bridging (paper §5, §6; gaps.h): open ends joined across short gaps when the gap continues
+// their tangents or hides a corner; joined pieces are one curve for element detection, whatever
+// order and direction they were drawn in. End to end: outlines cut by 1–3% gaps, pieces shuffled,
+// recover ≥ 85% of their arrangements, and fail with bridging off.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include <2geom/svg-path-parser.h>
+
+#include "support/scene_builder.h"
+#include "support/scenes_limits.h"
+#include "vecsym/gaps.h"
+
+using namespace vecsym;
+using namespace vecsym::testing;
+using vecsym::test::make_scene;
+
+namespace {
+
+constexpr int kScenes = 12;  // per category
+
+/// A circle of radius 100 at (500, 500) cut into three arcs with 6-unit gaps, drawn in the order
+/// and directions given (`reverse` bit k reverses arc k).
+std::vector<Geom::PathVector> cut_circle(const std::vector<int>& order, unsigned reverse) {
+  std::vector<Geom::PathVector> arcs;
+  const double gap = 6.0 / 100.0;  // radians at radius 100
+  for (int k = 0; k < 3; ++k) {
+    const double a0 = 2 * kPi * k / 3 + gap / 2, a1 = 2 * kPi * (k + 1) / 3 - gap / 2;
+    Geom::Path p(Point(500, 500) + 100 * Point(std::cos(a0), std::sin(a0)));
+    const int n = 8;
+    for (int s = 1; s <= n; ++s) {
+      const double a = a0 + (a1 - a0) * s / n, b = a0 + (a1 - a0) * (s - 0.5) / n;
+      // Quadratic through the arc's mid-angle control point: close enough to a circle.
+      const double h = (a1 - a0) / n / 2;
+      p.appendNew<Geom::QuadraticBezier>(Point(500, 500) + 100 / std::cos(h) * Point(std::cos(b), std::sin(b)),
+                                         Point(500, 500) + 100 * Point(std::cos(a), std::sin(a)));
+    }
+    arcs.push_back(Geom::PathVector((reverse >> k) & 1 ? p.reversed() : p));
+  }
+  std::vector<Geom::PathVector> out;
+  for (int k : order) out.push_back(arcs[std::size_t(k)]);
+  return out;
+}
+
+/// Positions of the bridged end pairs, order-free.
+std::set<std::pair<std::pair<long, long>, std::pair<long, long>>> bridge_positions(const Samples& s,
+                                                                                     const std::vector<GapBridge>& bridges) {
+  std::set<std::pair<std::pair<long, long>, std::pair<long, long>>> out;
+  auto at = [&](const RunEnd& e) {
+    const SampleRun& run = s.runs_[e.run_];
+    const Point p = s.point(e.at_end_ ? run.end_ - 1 : run.begin_);
+    return std::pair<long, long>(std::lround(p.x()), std::lround(p.y()));
+  };
+  for (const GapBridge& b : bridges) {
+    const auto p = at(b.a_), q = at(b.b_);
+    out.insert({std::min(p, q), std::max(p, q)});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("gaps: the arcs of a cut circle are bridged into one closed run, whatever their order", "[gaps]") {
+  std::set<std::pair<std::pair<long, long>, std::pair<long, long>>> first;
+  for (unsigned reverse : {0u, 1u, 5u, 6u}) {
+    for (const std::vector<int>& order : {std::vector<int>{0, 1, 2}, {2, 0, 1}, {1, 2, 0}}) {
+      const Scene scene = make_scene(cut_circle(order, reverse));
+      SampleOptions so;
+      so.spacing_ = 0.01;
+      const Samples samples = sample(scene, so);  // spacing 2.8: gaps of 6 lie between samples
+      const std::vector<GapBridge> bridges = find_gap_bridges(samples, 10.0, 30.0);
+      REQUIRE(bridges.size() == 3);
+      const auto positions = bridge_positions(samples, bridges);
+      if (first.empty()) first = positions;
+      CHECK(positions == first);
+      const BridgedSamples joined = join_bridged(samples, bridges);
+      REQUIRE(joined.samples_.runs_.size() == 1);
+      const SampleRun& run = joined.samples_.runs_[0];
+      CHECK(run.closed_);
+      CHECK(run.size() == samples.size());
+      // One direction of travel throughout: every normal points the same way about the centre,
+      // and arc length grows.
+      int inward = 0;
+      for (std::size_t k = run.begin_; k < run.end_; ++k) {
+        const Point to_centre = Point(500, 500) - joined.samples_.point(k);
+        inward += Geom::dot(joined.samples_.normal(k), to_centre) > 0;
+        if (k > run.begin_) CHECK(joined.samples_.arclen_[k] > joined.samples_.arclen_[k - 1]);
+      }
+      CHECK((inward == 0 || inward == int(run.size())));
+      CHECK(run.length_ == Approx(2 * kPi * 100).epsilon(0.02));
+      // The maps both ways agree.
+      for (std::size_t k = 0; k < samples.size(); ++k) CHECK(joined.original_[joined.joined_[k]] == k);
+    }
+  }
+}
+
+TEST_CASE("gaps: ends are bridged only along their tangents or across a lost corner", "[gaps]") {
+  auto bridges_of = [](const std::string& d) {
+    const Scene scene = make_scene({Geom::parse_svg_path(d.c_str())});
+    const Samples samples = sample(scene);
+    return find_gap_bridges(samples, 20.0, 30.0).size();
+  };
+  // Collinear, 8 apart: bridged.
+  CHECK(bridges_of("M 0 0 L 300 0 M 308 0 L 600 0 M 0 400 L 1 400") == 1);
+  // Too far apart (30 > 20): not bridged.
+  CHECK(bridges_of("M 0 0 L 300 0 M 330 0 L 600 0 M 0 400 L 1 400") == 0);
+  // Parallel strokes side by side, ends 8 apart across the strokes: not bridged.
+  CHECK(bridges_of("M 0 0 L 300 0 M 300 8 L 0 8 M 0 400 L 1 400") == 0);
+  // An L whose corner was cut away (ends 5 short of the corner on both arms): bridged.
+  CHECK(bridges_of("M 0 0 L 295 0 M 300 5 L 300 300 M 0 400 L 1 400") == 1);
+}
+
+TEST_CASE("gaps: elements across gaps name every piece as their source", "[gaps]") {
+  // Four drops cut into pieces along a row: each element covers all pieces of its drop.
+  GeneratedScene g;
+  GapCuts cuts;
+  g.reshape_ = [&](const Geom::PathVector& pv, int i) { return cut_gaps(pv, cuts, i); };
+  const auto ids = g.place(motif("drop"), along(line_curve(Point(100, 500), Point(900, 500)), 6, 60, 130, 60), Encoding::kPaths, 0);
+  g.arrangements_.push_back({"row", ids, false, false});
+  const Detection d = run_detect(g.svg());
+  CHECK(score_arrangements(g, d).recovered_ == 1);
+  std::map<std::size_t, std::size_t> pieces;  // node -> subpaths drawn
+  for (const SceneCurve& c : d.scene_.curves_) ++pieces[c.node_];
+  int whole = 0, cut = 0;
+  for (const Element& e : d.elements_.elements_) {
+    bool all = e.whole_subpaths_ && !e.sources_.empty();
+    for (const SourceRef& r : e.sources_) {
+      all = all && r.subpaths_.size() == pieces[r.node_];
+      cut += pieces[r.node_] > 1;
+    }
+    whole += all;
+  }
+  CHECK(cut >= 3);  // the pieces really are separate subpaths
+  CHECK(whole >= 5);
+}
+
+namespace {
+
+const std::map<std::string, std::pair<CategoryResult, CategoryResult>>& results() {
+  static const auto table = [] {
+    std::map<std::string, std::pair<CategoryResult, CategoryResult>> out;
+    DetectOptions on, off;
+    off.element_.bridge_gaps_ = false;
+    for (const std::string& category : gap_categories()) {
+      auto make = [&](int s) { return gap_scene(category, s); };
+      out[category] = {evaluate(make, on, kScenes), evaluate(make, off, kScenes)};
+      std::printf("%s\n", table_row(category, out[category].first, out[category].second).c_str());
+    }
+    return out;
+  }();
+  return table;
+}
+
+}  // namespace
+
+TEST_CASE("gaps: cut and shuffled outlines recover their arrangements with bridging", "[evaluation]") {
+  for (const auto& [category, r] : results()) {
+    INFO(category << ": arrangements " << r.first.recovered_ << "/" << r.first.truth_);
+    CHECK(r.first.recall() >= 0.85);
+    CHECK(r.first.symmetry_recall() >= 0.85);
+    CHECK(r.first.false_ * 10 <= r.first.scenes_);
+  }
+}
+
+TEST_CASE("gaps: without bridging the cut outlines fail", "[evaluation]") {
+  for (const auto& [category, r] : results()) {
+    INFO(category << ": arrangements " << r.second.recovered_ << "/" << r.second.truth_);
+    CHECK(r.second.recall() < 0.85);
+  }
+}
+
+TEST_CASE("gaps: the drawing order and direction of the pieces do not change what is found", "[evaluation]") {
+  int differ = 0, scenes = 0;
+  for (const std::string& category : gap_categories())
+    for (int s = 0; s < 4; ++s) {
+      const GeneratedScene a = gap_scene(category, s, 1), b = gap_scene(category, s, 2);
+      REQUIRE(a.svg() != b.svg());
+      const Detection da = run_detect(a.svg()), db = run_detect(b.svg());
+      const ArrangementScore sa = score_arrangements(a, da), sb = score_arrangements(b, db);
+      ++scenes;
+      if (sa.recovered_ != sb.recovered_ || da.elements_.elements_.size() != db.elements_.elements_.size()) {
+        ++differ;
+        WARN(category << " " << s << ": recovered " << sa.recovered_ << " vs " << sb.recovered_ << ", elements "
+                      << da.elements_.elements_.size() << " vs " << db.elements_.elements_.size());
+      }
+    }
+  INFO(differ << " of " << scenes << " scenes changed with the drawing order");
+  CHECK(differ == 0);
+}
