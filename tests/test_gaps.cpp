@@ -63,7 +63,7 @@ std::set<std::pair<std::pair<long, long>, std::pair<long, long>>> bridge_positio
 
 }  // namespace
 
-TEST_CASE("gaps: the arcs of a cut circle are bridged into one closed run, whatever their order", "[gaps]") {
+TEST_CASE("gaps: the arcs of a cut circle are joined into one closed curve, whatever their order", "[gaps]") {
   std::set<std::pair<std::pair<long, long>, std::pair<long, long>>> first;
   for (unsigned reverse : {0u, 1u, 5u, 6u}) {
     for (const std::vector<int>& order : {std::vector<int>{0, 1, 2}, {2, 0, 1}, {1, 2, 0}}) {
@@ -76,23 +76,20 @@ TEST_CASE("gaps: the arcs of a cut circle are bridged into one closed run, whate
       const auto positions = bridge_positions(samples, bridges);
       if (first.empty()) first = positions;
       CHECK(positions == first);
-      const BridgedSamples joined = join_bridged(samples, bridges);
-      REQUIRE(joined.samples_.runs_.size() == 1);
-      const SampleRun& run = joined.samples_.runs_[0];
-      CHECK(run.closed_);
-      CHECK(run.size() == samples.size());
-      // One direction of travel throughout: every normal points the same way about the centre,
-      // and arc length grows.
+      const JoinedScene joined = join_gaps(scene, samples, bridges);
+      REQUIRE(joined.scene_.curves_.size() == 1);
+      REQUIRE(joined.pieces_.size() == 1);
+      CHECK(joined.pieces_[0].size() == 3);
+      CHECK(joined.scene_.curves_[0].closed_);
+      // One continuous curve, travelled one way: sampled as a single closed run whose normals
+      // all point to the same side of the centre.
+      const Samples js = sample(joined.scene_, so);
+      REQUIRE(js.runs_.size() == 1);
+      CHECK(js.runs_[0].closed_);
+      CHECK(js.runs_[0].length_ == Approx(2 * kPi * 100).epsilon(0.02));
       int inward = 0;
-      for (std::size_t k = run.begin_; k < run.end_; ++k) {
-        const Point to_centre = Point(500, 500) - joined.samples_.point(k);
-        inward += Geom::dot(joined.samples_.normal(k), to_centre) > 0;
-        if (k > run.begin_) CHECK(joined.samples_.arclen_[k] > joined.samples_.arclen_[k - 1]);
-      }
-      CHECK((inward == 0 || inward == int(run.size())));
-      CHECK(run.length_ == Approx(2 * kPi * 100).epsilon(0.02));
-      // The maps both ways agree.
-      for (std::size_t k = 0; k < samples.size(); ++k) CHECK(joined.original_[joined.joined_[k]] == k);
+      for (std::size_t k = 0; k < js.size(); ++k) inward += Geom::dot(js.normal(k), Point(500, 500) - js.point(k)) > 0;
+      CHECK((inward == 0 || inward == int(js.size())));
     }
   }
 }

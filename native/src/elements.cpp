@@ -15,7 +15,6 @@
 #include "sample_index.h"
 #include "transform_fit.h"
 #include "vecsym/elements.h"
-#include "vecsym/gaps.h"
 
 namespace vecsym {
 namespace {
@@ -536,16 +535,6 @@ class ElementFinder {
 Elements find_elements(const Scene& scene, const Samples& samples, const std::vector<Match>& matches,
                        const std::vector<Symmetry>& symmetries, const ElementOptions& options) {
   if (samples.size() == 0) return {};
-  if (options.bridge_gaps_) {  // paper §5, §6: pieces joined across short gaps
-    const std::vector<GapBridge> bridges = find_gap_bridges(
-        samples, samples.scale_.length(options.gap_distance_), options.gap_angle_);
-    if (!bridges.empty()) {
-      const BridgedSamples joined = join_bridged(samples, bridges);
-      Elements out = ElementFinder(scene, joined.samples_, options).run(joined.carry(matches));
-      joined.restore(out, scene, samples);
-      return out;
-    }
-  }
   return ElementFinder(scene, samples, options).run(matches);
 }
 

@@ -1,6 +1,6 @@
 // Gap bridging (paper §5, §6; gaps.h): bridges between open run ends found through an rtree,
-// chains of bridged runs joined into single runs, and elements carried back to the original
-// samples.
+// chains of bridged curves joined into continuous curves, elements found on them and carried
+// back to the original samples.
 #include "vecsym/gaps.h"
 
 #include <algorithm>
@@ -8,6 +8,8 @@
 #include <map>
 #include <set>
 #include <tuple>
+
+#include <2geom/path.h>
 
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
@@ -111,114 +113,130 @@ std::vector<GapBridge> find_gap_bridges(const Samples& samples, double max_dista
   return out;
 }
 
-BridgedSamples join_bridged(const Samples& samples, const std::vector<GapBridge>& bridges) {
+JoinedScene join_gaps(const Scene& scene, const Samples& samples, const std::vector<GapBridge>& bridges) {
   std::map<std::pair<std::uint32_t, bool>, RunEnd> partner;
   for (const GapBridge& b : bridges) {
     partner[{b.a_.run_, b.a_.at_end_}] = b.b_;
     partner[{b.b_.run_, b.b_.at_end_}] = b.a_;
   }
-  auto bridged = [&](std::uint32_t run, bool at_end) { return partner.count({run, at_end}) > 0; };
+  std::vector<long> run_of(scene.curves_.size(), -1);
+  for (std::uint32_t r = 0; r < samples.runs_.size(); ++r) run_of[samples.runs_[r].curve_] = long(r);
+  auto bridged = [&](std::uint32_t r) { return partner.count({r, false}) + partner.count({r, true}) > 0; };
 
-  BridgedSamples out;
-  Samples& j = out.samples_;
-  j.spacing_ = samples.spacing_;
-  j.scale_ = samples.scale_;
-  out.joined_.assign(samples.size(), 0);
-  const std::size_t n = samples.size();
-  for (auto* v : {&j.x_, &j.y_, &j.nx_, &j.ny_, &j.curvature_, &j.curvature_slope_, &j.weight_, &j.arclen_, &j.turn_})
-    v->reserve(n);
-
-  // Appends original run `r`, forwards or backwards, `gap` past the arc length reached so far.
-  auto append = [&](std::uint32_t r, bool forward, double base) {
-    const SampleRun& run = samples.runs_[r];
-    const double first = samples.arclen_[run.begin_], last = samples.arclen_[run.end_ - 1];
-    const double sign = forward ? 1.0 : -1.0;
-    for (std::size_t step = 0; step < run.size(); ++step) {
-      const std::size_t k = forward ? run.begin_ + step : run.end_ - 1 - step;
-      out.joined_[k] = static_cast<std::uint32_t>(j.x_.size());
-      out.original_.push_back(static_cast<std::uint32_t>(k));
-      j.x_.push_back(samples.x_[k]);
-      j.y_.push_back(samples.y_[k]);
-      j.nx_.push_back(sign * samples.nx_[k]);
-      j.ny_.push_back(sign * samples.ny_[k]);
-      j.curvature_.push_back(sign * samples.curvature_[k]);
-      j.curvature_slope_.push_back(samples.curvature_slope_[k]);  // dκ/ds keeps its sign reversed
-      j.weight_.push_back(samples.weight_[k]);
-      j.arclen_.push_back(base + (forward ? samples.arclen_[k] - first : last - samples.arclen_[k]));
-      j.turn_.push_back(sign * samples.turn_[k]);
-      j.flags_.push_back(samples.flags_[k]);
-      j.run_.push_back(static_cast<std::uint32_t>(j.runs_.size()));
-    }
-  };
+  JoinedScene out;
+  out.scene_ = scene;
+  out.scene_.curves_.clear();
   std::vector<bool> done(samples.runs_.size(), false);
-  // A chain from run `start` traversed in direction `forward`, until an unbridged end or back at
-  // the start (then closed).
+  // The chain from run `start`, leaving it through its end (`forward`) or its start, until an
+  // unbridged end or back at `start` (then closed).
   auto chain = [&](std::uint32_t start, bool forward) {
-    SampleRun joined;
-    joined.begin_ = j.x_.size();
-    joined.curve_ = samples.runs_[start].curve_;
-    std::uint32_t r = start;
-    double base = 0.0;
-    while (true) {
+    Geom::Path path;
+    std::vector<std::size_t> pieces;
+    bool closed = false;
+    for (std::uint32_t r = start;;) {
       done[r] = true;
-      if (j.x_.size() > joined.begin_)
-        base = j.arclen_.back() + Geom::distance(Point(j.x_.back(), j.y_.back()),
-                                                  samples.point(forward ? samples.runs_[r].begin_ : samples.runs_[r].end_ - 1));
-      append(r, forward, base);
-      const auto it = partner.find({r, forward});  // leaving through the end (forward) or the start
+      const std::size_t c = samples.runs_[r].curve_;
+      const Geom::Path piece = forward ? scene.curves_[c].path_ : scene.curves_[c].path_.reversed();
+      if (pieces.empty()) {
+        path = piece;
+      } else {
+        if (path.finalPoint() != piece.initialPoint()) path.appendNew<Geom::LineSegment>(piece.initialPoint());
+        path.append(piece);
+      }
+      pieces.push_back(c);
+      const auto it = partner.find({r, forward});
       if (it == partner.end()) break;
-      const RunEnd next = it->second;
-      if (next.run_ == start && done[next.run_]) {
-        joined.closed_ = true;
+      if (it->second.run_ == start) {
+        closed = true;
         break;
       }
-      r = next.run_;
-      forward = !next.at_end_;  // entering at its start: forwards
+      r = it->second.run_;
+      forward = !it->second.at_end_;  // entering at its start: forwards
     }
-    joined.end_ = j.x_.size();
-    const Point back(j.x_.back(), j.y_.back()), front(j.x_[joined.begin_], j.y_[joined.begin_]);
-    joined.length_ = j.arclen_.back() + (joined.closed_ ? Geom::distance(back, front) : 0.0);
-    j.runs_.push_back(joined);
+    path.close(closed);
+    const SceneCurve& first = scene.curves_[pieces.front()];
+    out.scene_.curves_.push_back({path, first.node_, first.subpath_, closed});
+    out.pieces_.push_back(pieces);
   };
-  for (std::uint32_t r = 0; r < samples.runs_.size(); ++r) {
-    if (done[r]) continue;
-    const SampleRun& run = samples.runs_[r];
-    const bool start_bridged = !run.closed_ && bridged(r, false), end_bridged = !run.closed_ && bridged(r, true);
-    if (run.closed_ || (!start_bridged && !end_bridged)) {  // copied as it is
-      done[r] = true;
-      const std::size_t begin = j.x_.size();
-      append(r, true, samples.arclen_[run.begin_]);
-      SampleRun copy = run;
-      copy.begin_ = begin;
-      copy.end_ = j.x_.size();
-      j.runs_.push_back(copy);
-    } else if (!start_bridged || !end_bridged) {  // one end free: a chain starts here
-      chain(r, end_bridged);
+  for (std::size_t c = 0; c < scene.curves_.size(); ++c) {
+    const long r = run_of[c];
+    if (r < 0 || samples.runs_[std::size_t(r)].closed_ || !bridged(std::uint32_t(r))) {  // kept as it is
+      out.scene_.curves_.push_back(scene.curves_[c]);
+      out.pieces_.push_back({c});
+      continue;
     }
+    if (done[std::size_t(r)]) continue;
+    const std::uint32_t run = std::uint32_t(r);
+    const bool start_free = !partner.count({run, false}), end_free = !partner.count({run, true});
+    if (start_free || end_free) chain(run, start_free);  // a chain starts at a free end
   }
   for (std::uint32_t r = 0; r < samples.runs_.size(); ++r)  // what is left are cycles
-    if (!done[r]) chain(r, true);
-  return out;
-}
-
-std::vector<Match> BridgedSamples::carry(const std::vector<Match>& matches) const {
-  std::vector<Match> out = matches;
-  for (Match& m : out) {
-    m.i_ = joined_[m.i_];
-    m.j_ = joined_[m.j_];
+    if (!done[r] && !samples.runs_[r].closed_ && bridged(r)) chain(r, true);
+  // Longest curves first, ties by position: elements grow from the matches of the first samples
+  // (§4.4 is greedy), and a motif's outline must take in its small parts whatever order the
+  // pieces were drawn in.
+  std::vector<double> length(out.scene_.curves_.size(), 0.0);
+  std::vector<Point> corner(out.scene_.curves_.size(), Point(0, 0));
+  for (std::size_t c = 0; c < out.scene_.curves_.size(); ++c) {
+    for (std::size_t piece : out.pieces_[c])
+      if (run_of[piece] >= 0) length[c] += samples.runs_[std::size_t(run_of[piece])].length_;
+    if (const Geom::OptRect b = out.scene_.curves_[c].path_.boundsFast()) corner[c] = b->min();
   }
-  return out;
+  std::vector<std::size_t> order(out.scene_.curves_.size());
+  for (std::size_t c = 0; c < order.size(); ++c) order[c] = c;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (length[a] != length[b]) return length[a] > length[b];
+    return point_less(corner[a], corner[b]);
+  });
+  JoinedScene sorted;
+  sorted.scene_ = out.scene_;
+  sorted.scene_.curves_.clear();
+  for (std::size_t c : order) {
+    sorted.scene_.curves_.push_back(out.scene_.curves_[c]);
+    sorted.pieces_.push_back(out.pieces_[c]);
+  }
+  return sorted;
 }
 
-void BridgedSamples::restore(Elements& elements, const Scene& scene, const Samples& original) const {
+namespace {
+
+/// Elements found on the joined scene's samples `js`, described by the original samples again:
+/// an element over a whole joined curve holds all samples of its pieces, one over part of it the
+/// original samples nearest to its own (on those pieces).
+void restore(Elements& elements, const JoinedScene& joined, const Samples& js, const Scene& scene,
+             const Samples& original) {
+  std::vector<std::pair<BPoint, std::uint32_t>> points;
+  for (std::uint32_t k = 0; k < original.size(); ++k) points.emplace_back(BPoint(original.x_[k], original.y_[k]), k);
+  const bgi::rtree<std::pair<BPoint, std::uint32_t>, bgi::rstar<16>> tree(points.begin(), points.end());
+  std::vector<long> run_of(scene.curves_.size(), -1);
+  for (std::uint32_t r = 0; r < original.runs_.size(); ++r) run_of[original.runs_[r].curve_] = long(r);
+
   for (Element& e : elements.elements_) {
-    // The original samples of the element, per original run.
-    std::map<std::uint32_t, std::vector<std::size_t>> per_run;
+    std::map<std::uint32_t, std::vector<std::size_t>> per_run;  // original run -> its samples in e
     for (const SampleRange& range : e.ranges_) {
-      const SampleRun& run = samples_.runs_[range.run_];
+      const SampleRun& run = js.runs_[range.run_];
+      const std::vector<std::size_t>& pieces = joined.pieces_[run.curve_];
+      if (range.begin_ == run.begin_ && range.end_ == run.end_) {
+        for (std::size_t c : pieces) {
+          if (run_of[c] < 0) continue;
+          const SampleRun& o = original.runs_[std::size_t(run_of[c])];
+          for (std::size_t k = o.begin_; k < o.end_; ++k) per_run[std::uint32_t(run_of[c])].push_back(k);
+        }
+        continue;
+      }
       std::size_t k = range.begin_;  // to end_, wrapping past the run end on closed runs
       do {
-        per_run[original.run_[original_[k]]].push_back(original_[k]);
+        std::vector<std::pair<BPoint, std::uint32_t>> hits;
+        tree.query(bgi::nearest(BPoint(js.x_[k], js.y_[k]), 16), std::back_inserter(hits));
+        double best = INFINITY;
+        long at = -1;
+        for (const auto& [where, o] : hits) {
+          const std::size_t c = original.runs_[original.run_[o]].curve_;
+          if (std::find(pieces.begin(), pieces.end(), c) == pieces.end()) continue;
+          const double d = Geom::distance(original.point(o), js.point(k));
+          if (d < best || (d == best && long(o) < at)) best = d, at = long(o);
+        }
+        if (at >= 0) per_run[original.run_[std::size_t(at)]].push_back(std::size_t(at));
         if (++k == range.end_) break;
         if (k == run.end_) k = run.begin_;
       } while (k != range.begin_);
@@ -255,6 +273,22 @@ void BridgedSamples::restore(Elements& elements, const Scene& scene, const Sampl
     }
     for (const auto& [node, subs] : sources) e.sources_.push_back({node, {subs.begin(), subs.end()}});
   }
+}
+
+}  // namespace
+
+Elements find_elements_across_gaps(const Scene& scene, const Samples& samples, const std::vector<Match>& matches,
+                                   const std::vector<Symmetry>& symmetries, const DetectOptions& options) {
+  const ElementOptions& eo = options.element_;
+  if (!eo.bridge_gaps_ || samples.size() == 0) return find_elements(scene, samples, matches, symmetries, eo);
+  const std::vector<GapBridge> bridges = find_gap_bridges(samples, samples.scale_.length(eo.gap_distance_), eo.gap_angle_);
+  if (bridges.empty()) return find_elements(scene, samples, matches, symmetries, eo);
+  const JoinedScene joined = join_gaps(scene, samples, bridges);
+  const Samples js = sample(joined.scene_, options.sample_);
+  const std::vector<Match> jm = match(js, options.match_);
+  Elements out = find_elements(joined.scene_, js, jm, symmetries, eo);
+  restore(out, joined, js, scene, samples);
+  return out;
 }
 
 }  // namespace vecsym

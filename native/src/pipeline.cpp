@@ -1,6 +1,8 @@
 // detect(): the stages in the order of DESIGN.md's pipeline, each timed.
 #include "vecsym/pipeline.h"
 
+#include "vecsym/gaps.h"
+
 #include <chrono>
 
 namespace vecsym {
@@ -44,7 +46,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
   d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, options.symmetry_);
   clock.lap("symmetry");
   if (options.arrangements_) {
-    d.elements_ = find_elements(d.scene_, d.samples_, d.matches_, d.symmetries_, options.element_);
+    d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, d.symmetries_, options);
     clock.lap("elements");
     d.arrangements_ = find_arrangements(d.elements_, options.arrangement_, d.scene_.size_);
     clock.lap("arrangements");

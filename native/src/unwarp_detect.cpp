@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include "vecsym/gaps.h"
 #include "vecsym/pipeline.h"
 #include "vecsym/smooth_path.h"
 
@@ -137,7 +138,7 @@ void detect_unwarped(Detection& d, const DetectOptions& options) {
     const Samples samples = sample(flat, options.sample_);
     const std::vector<Match> matches = match(samples, options.match_);
     const std::vector<Symmetry> symmetries = detect_symmetries(flat, samples, matches, options.symmetry_);
-    const Elements elements = find_elements(flat, samples, matches, symmetries, options.element_);
+    const Elements elements = find_elements_across_gaps(flat, samples, matches, symmetries, options);
     std::vector<Arrangement> found = find_arrangements(elements, options.arrangement_, scene.size_);
 
     std::map<std::size_t, std::size_t> class_map;  // straightened class -> document class

@@ -10,6 +10,7 @@
 #include "vecsym/elements.h"
 #include "vecsym/matching.h"
 #include "vecsym/sampling.h"
+#include "vecsym/pipeline.h"
 #include "vecsym/scene.h"
 
 namespace vecsym {
@@ -35,21 +36,25 @@ struct GapBridge {
 /// position). Both ends of one run may bridge to each other (an outline with one gap).
 std::vector<GapBridge> find_gap_bridges(const Samples& samples, double max_distance, double max_angle_deg);
 
-/// Samples whose bridged runs are joined into one run each (chains of pieces, closed when the
-/// chain comes back to its start), pieces traversed backwards reversed (normal, curvature and
-/// turn change sign). Unbridged runs are copied. Keeps the map to the original samples.
-struct BridgedSamples {
-  Samples samples_;
-  std::vector<std::uint32_t> original_;  ///< original index of each joined sample
-  std::vector<std::uint32_t> joined_;    ///< joined index of each original sample
-
-  /// Matches between original samples as matches between joined ones (transforms unchanged).
-  std::vector<Match> carry(const std::vector<Match>& matches) const;
-  /// Elements found on the joined samples described in terms of the original ones again:
-  /// ranges per original run, sources per original subpath, whole_subpaths_.
-  void restore(Elements& elements, const Scene& scene, const Samples& original) const;
+/// The scene with every chain of bridged curves joined into one continuous curve: the pieces in
+/// chain order, each traversed forwards or backwards as the chain runs, consecutive pieces joined
+/// by a straight segment across their gap, closed when the chain comes back to its start.
+/// Unbridged curves are kept as they are. Curves are ordered longest first (ties by position),
+/// so that what is found on them does not depend on the drawing order.
+struct JoinedScene {
+  Scene scene_;
+  /// Per curve of scene_: the curves of the original scene it is made of (one for kept curves).
+  std::vector<std::vector<std::size_t>> pieces_;
 };
+JoinedScene join_gaps(const Scene& scene, const Samples& samples, const std::vector<GapBridge>& bridges);
 
-BridgedSamples join_bridged(const Samples& samples, const std::vector<GapBridge>& bridges);
+/// Elements with short gaps bridged (paper §5, §6): when `options.element_.bridge_gaps_` finds
+/// bridges between the open ends of `samples`, the joined scene is sampled, matched and split
+/// into elements like any drawing (§4.1–4.4: the joined curves have whole neighbourhoods where
+/// the pieces had a few samples each), and each element is then described by the original
+/// samples and subpaths (ranges_, sources_, whole_subpaths_). Without bridges this is
+/// find_elements() on the inputs.
+Elements find_elements_across_gaps(const Scene& scene, const Samples& samples, const std::vector<Match>& matches,
+                                   const std::vector<Symmetry>& symmetries, const DetectOptions& options);
 
 }  // namespace vecsym
