@@ -153,9 +153,8 @@ const std::map<std::string, std::pair<CategoryResult, CategoryResult>>& results(
 
 }  // namespace
 
-TEST_CASE("gaps: cut and shuffled straight-line outlines recover their arrangements with bridging", "[evaluation]") {
+TEST_CASE("gaps: cut and shuffled outlines recover their arrangements with bridging", "[evaluation]") {
   for (const auto& [category, r] : results()) {
-    if (category == "gaps-curved") continue;  // checked in the [!mayfail] case below
     INFO(category << ": arrangements " << r.first.recovered_ << "/" << r.first.truth_);
     CHECK(r.first.recall() >= 0.85);
     CHECK(r.first.false_ * 10 <= r.first.scenes_);
@@ -169,36 +168,32 @@ TEST_CASE("gaps: without bridging the cut outlines fail", "[evaluation]") {
   }
 }
 
-// Known short of issue 5's 85% (issue 5 open): curved motifs of several subpaths (leaf with its
-// vein, paisley) cut into pieces of 2-6 samples are recovered in about 7 of 12 scenes: matches are
-// taken on the unjoined pieces, whose short neighbourhoods fit the transform too loosely for the
-// element to grow across all pieces; single-outline motifs (hook, drop) pass. The rotation of cut
-// rings is found in 10/12 with bridging on or off (symmetry detection does not bridge). Runs and
-// prints without blocking CI; fold into the cases above when it passes.
-TEST_CASE("gaps: curved motifs of several subpaths, and the symmetries of cut rings", "[!mayfail][evaluation]") {
+// Known short of issue 5's 85% (issue 5 open): the rotation of a ring of cut outlines is found in
+// 10 of 12 scenes, with bridging on or off alike: bridging joins pieces for element detection
+// (§5, §6), symmetry detection (§4.3) still sees the pieces. Runs and prints without blocking
+// CI; fold into the case above when it passes.
+TEST_CASE("gaps: the symmetries of cut rings", "[!mayfail][evaluation]") {
   for (const auto& [category, r] : results()) {
-    INFO(category << ": arrangements " << r.first.recovered_ << "/" << r.first.truth_ << ", symmetries "
-                  << r.first.symmetry_recalled_ << "/" << r.first.symmetry_truth_);
-    CHECK(r.first.recall() >= 0.85);
+    INFO(category << ": symmetries " << r.first.symmetry_recalled_ << "/" << r.first.symmetry_truth_);
     CHECK(r.first.symmetry_recall() >= 0.85);
-    CHECK(r.first.false_ * 10 <= r.first.scenes_);
   }
 }
 
 TEST_CASE("gaps: the drawing order and direction of the pieces do not change what is found", "[evaluation]") {
   int differ = 0, scenes = 0;
   for (const std::string& category : gap_categories()) {
-    if (category == "gaps-curved") continue;  // not yet recovered reliably (see above)
     for (int s = 0; s < 6; ++s) {
       const GeneratedScene a = gap_scene(category, s, 1), b = gap_scene(category, s, 2);
       REQUIRE(a.svg() != b.svg());
       const Detection da = run_detect(a.svg()), db = run_detect(b.svg());
       const ArrangementScore sa = score_arrangements(a, da), sb = score_arrangements(b, db);
       ++scenes;
-      if (sa.recovered_ != sb.recovered_ || sa.false_ != sb.false_) {
+      if (sa.recovered_ != sb.recovered_ || sa.false_ != sb.false_ ||
+          da.elements_.elements_.size() != db.elements_.elements_.size()) {
         ++differ;
         WARN(category << " " << s << ": recovered " << sa.recovered_ << " vs " << sb.recovered_ << ", false "
-                      << sa.false_ << " vs " << sb.false_);
+                      << sa.false_ << " vs " << sb.false_ << ", elements " << da.elements_.elements_.size() << " vs "
+                      << db.elements_.elements_.size());
       }
     }
   }

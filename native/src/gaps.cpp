@@ -36,20 +36,23 @@ std::size_t end_sample(const Samples& s, const RunEnd& e) {
 /// Unit tangent of sample i in the direction of travel (the normal is to its left).
 Point tangent_of(const Samples& s, std::size_t i) { return Point(s.ny_[i], -s.nx_[i]); }
 
-/// Does the gap from a to b continue both curves, or hide a corner that both tangents reach?
-bool bridgeable(const EndPoint& a, const EndPoint& b, double max_distance, double cos_angle) {
+/// Can the gap from a to b be bridged, and at what cost: the length of the curve that fills it,
+/// the gap itself when it continues both end tangents, or the two legs to the corner where the
+/// tangent lines meet when a corner was lost in it. Negative when it cannot be bridged.
+double bridge_cost(const EndPoint& a, const EndPoint& b, double max_distance, double cos_angle) {
   const Point g = b.at_ - a.at_;
   const double d = Geom::L2(g);
-  if (d > max_distance) return false;
-  if (d <= 1e-9 * max_distance) return true;  // ends that touch
+  if (d > max_distance) return -1;
+  if (d <= 1e-9 * max_distance) return 0;  // ends that touch
   const Point u = g / d;
-  if (Geom::dot(a.out_, u) >= cos_angle && Geom::dot(b.out_, -u) >= cos_angle) return true;
+  if (Geom::dot(a.out_, u) >= cos_angle && Geom::dot(b.out_, -u) >= cos_angle) return d;
   // A corner cut away: a.at_ + s·a.out_ = b.at_ + t·b.out_ with 0 ≤ s, t ≤ max_distance.
   const double det = Geom::cross(a.out_, b.out_);
-  if (std::abs(det) < 1e-6) return false;
+  if (std::abs(det) < 1e-6) return -1;
   const double s = Geom::cross(g, b.out_) / det;
   const double t = Geom::cross(g, a.out_) / det;
-  return s >= 0 && t >= 0 && s <= max_distance && t <= max_distance;
+  if (s >= 0 && t >= 0 && s <= max_distance && t <= max_distance) return s + t;
+  return -1;
 }
 
 /// Lexicographic order of points: breaks ties without looking at drawing order.
@@ -76,7 +79,7 @@ std::vector<GapBridge> find_gap_bridges(const Samples& samples, double max_dista
   const double cos_angle = std::cos(max_angle_deg * kDegree);
 
   struct Candidate {
-    double length_;
+    double cost_, length_;
     Point first_, second_;  ///< the two end positions, first_ ≤ second_
     std::size_t a_, b_;
   };
@@ -92,14 +95,15 @@ std::vector<GapBridge> find_gap_bridges(const Samples& samples, double max_dista
       // Both ends of one run close it only when the run is much longer than the gap.
       const double gap = Geom::distance(ea.at_, eb.at_);
       if (ea.end_.run_ == eb.end_.run_ && samples.runs_[ea.end_.run_].length_ <= 4 * gap) continue;
-      if (!bridgeable(ea, eb, max_distance, cos_angle)) continue;
+      const double cost = bridge_cost(ea, eb, max_distance, cos_angle);
+      if (cost < 0) continue;
       Point first = ea.at_, second = eb.at_;
       if (point_less(second, first)) std::swap(first, second);
-      candidates.push_back({gap, first, second, a, b});
+      candidates.push_back({cost, gap, first, second, a, b});
     }
   }
   std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
-    if (x.length_ != y.length_) return x.length_ < y.length_;
+    if (x.cost_ != y.cost_) return x.cost_ < y.cost_;
     if (x.first_ != y.first_) return point_less(x.first_, y.first_);
     return point_less(x.second_, y.second_);
   });

@@ -31,7 +31,8 @@ struct GapBridge {
 /// The bridges between the open runs of `samples`: for each end, the other ends within
 /// `max_distance` (rtree query) such that the gap continues both end tangents within
 /// `max_angle_deg`, or the two tangent lines meet within `max_distance` of both ends (a corner
-/// lost in the gap). Each end takes at most one bridge, shortest gaps first, so the result does
+/// lost in the gap). Each end takes at most one bridge, cheapest first (the length of what fills
+/// the gap: the gap, or the two legs to the lost corner), so the result does
 /// not depend on the order or direction in which the pieces were drawn (ties are broken by
 /// position). Both ends of one run may bridge to each other (an outline with one gap).
 std::vector<GapBridge> find_gap_bridges(const Samples& samples, double max_distance, double max_angle_deg);
