@@ -101,7 +101,7 @@ std::optional<Geom::Path> drawn_path(const Scene& scene, const std::vector<Point
 
 }  // namespace
 
-void detect_unwarped(Detection& d, const DetectOptions& options) {
+void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline& deadline) {
   const Scene& scene = d.scene_;
   const std::size_t primary = d.arrangements_.size();
   std::size_t next_id = primary;
@@ -110,6 +110,10 @@ void detect_unwarped(Detection& d, const DetectOptions& options) {
   for (std::size_t i = 0; i < d.elements_.elements_.size(); ++i) known.emplace(key_of(d.elements_.elements_[i]), i);
 
   for (std::size_t ai = 0; ai < primary; ++ai) {
+    if (deadline.expired()) {
+      d.stopped_at_ = "unwarp";
+      break;
+    }
     const Arrangement base = d.arrangements_[ai];  // copy: d.arrangements_ grows below
     if (base.path_.empty() || base.elements_.size() < 2) continue;
     double size = 0;
