@@ -44,9 +44,13 @@ TEST_CASE("unwarp detect: findings in straightened space are flagged and mapped 
     ++flagged;
     CHECK(a.kind_ == ArrangementKind::kCurvilinear);
     REQUIRE(a.positions_.size() == a.elements_.size());
-    // Mapped back: every element's centroid lies on the carried-back path, close to a drop.
+    // Mapped back: every element's centroid lies close to a drop, and its frame carries the
+    // class prototype onto it (what Edit and Brush rely on).
     for (std::size_t e : a.elements_) {
-      const Point c = d.elements_.elements_[e].centroid_;
+      const Element& el = d.elements_.elements_[e];
+      const Element& proto = d.elements_.elements_[d.elements_.classes_[el.class_].prototype_];
+      CHECK(Geom::distance(proto.centroid_ * el.from_prototype_, el.centroid_) < 0.005 * d.scene_.size_);
+      const Point c = el.centroid_;
       double nearest = 1e300;
       for (const TruthElement& t : g.elements_) nearest = std::min(nearest, Geom::distance(t.centroid_, c));
       CHECK(nearest < 0.01 * d.scene_.size_);

@@ -11,6 +11,8 @@
 #include "vecsym/pipeline.h"
 #include "vecsym/smooth_path.h"
 
+#include <2geom/transforms.h>
+
 namespace vecsym {
 namespace {
 
@@ -59,9 +61,11 @@ Geom::Path map_path_back(const Geom::Path& flat, const PathFrame& frame, double 
   return catmull_rom_path(pts, flat.closed());
 }
 
-double tangent_angle_deg(const PathFrame& frame, double s) {
-  Point t = frame.tangent(s);
-  return std::atan2(t.y(), t.x()) / kDegree;
+/// The rigid move that carried an element centred at `flat` (straightened space) out of the
+/// document (unwarp_scene): its centroid to (s, d), turned by minus the tangent angle at s.
+Affine carried_by(const PathFrame& frame, Point flat) {
+  const Point t = frame.tangent(flat.x());
+  return Geom::Translate(-frame.to_plane(flat)) * Geom::Rotate(Point(t.x(), -t.y())) * Geom::Translate(flat);
 }
 
 /// A drawn curve that the arrangement follows, e.g. the stem under its leaves: at least as long
@@ -146,6 +150,7 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
     std::vector<Arrangement> found = find_arrangements(elements, options.arrangement_, scene.size_);
 
     std::map<std::size_t, std::size_t> class_map;  // straightened class -> document class
+    std::map<std::size_t, Affine> prototype_flat;    // document class -> M_first · F(first)⁻¹
     for (Arrangement& f : found) {
       if (f.unwarped_) continue;
       // Carry the elements back.
@@ -175,13 +180,18 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
           box = r;
         }
         e.bbox_ = *box;
-        e.frame_.angle_deg_ = ue.frame_.angle_deg_ + tangent_angle_deg(frame, ue.centroid_.x());
+        // Frames relative to the document class's prototype, the first element carried back:
+        // doc(e) = doc(first) · M_first · F(first)⁻¹ · F(e) · M_e⁻¹, M the moves into flat space.
+        const Affine carried = carried_by(frame, ue.centroid_);
         auto [cls, inserted] = class_map.emplace(ue.class_, d.elements_.classes_.size());
         if (inserted) {
           ElementClass added;
           added.prototype_ = d.elements_.elements_.size();
           d.elements_.classes_.push_back(added);
+          prototype_flat[cls->second] = carried * ue.from_prototype_.inverse();
         }
+        e.from_prototype_ = prototype_flat[cls->second] * ue.from_prototype_ * carried.inverse();
+        e.frame_ = frame_from_affine(e.from_prototype_);
         e.class_ = cls->second;
         d.elements_.classes_[e.class_].elements_.push_back(d.elements_.elements_.size());
         known.emplace(key, d.elements_.elements_.size());
