@@ -238,3 +238,16 @@ TEST_CASE("the argument list Inkscape 1.2.2 passes for org.vecsym.detect") {
   CHECK(r.err.empty());
   CHECK(r.out.rfind("<svg", 0) == 0);
 }
+
+TEST_CASE("--threads=1 and --threads=2 print byte-identical reports") {
+  const std::string leaves = std::string(VECSYM_TEST_DATA) + "/examples/leaves.svg";
+  for (const std::string& file : {leaves, write_file("two.svg", kTwo).string()}) {
+    INFO(file);
+    Run one = run("detect --format=json --threads=1 '" + file + "'");
+    Run two = run("detect --format=json --threads=2 '" + file + "'");
+    CHECK(one.code == 0);
+    CHECK(one.err.empty());
+    CHECK(!one.out.empty());
+    CHECK(two.out == one.out);
+  }
+}

@@ -116,7 +116,8 @@ TEST_CASE("report: parameters list every option of the option table") {
   int count = 0;
   for_each_option(options, [&](const OptionInfo& info) {
     ++count;
-    CHECK(j["parameters"].contains(info.name_));
+    INFO(info.name_);
+    CHECK(j["parameters"].contains(info.name_) == info.result_);  // speed-only options are left out
   });
   CHECK(count > 30);
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "parallel.h"
 #include "transform_fit.h"
 
 namespace vecsym {
@@ -45,17 +46,22 @@ struct Hypothesis {
 
 class Matcher {
  public:
+  /// Sources matched per task.
+  static constexpr std::size_t kChunk = 256;
+
   Matcher(const Samples& samples, const MatchOptions& options)
       : s_(samples), o_(options), size_(samples.scale_.scene_size_ > 0 ? samples.scale_.scene_size_ : 1.0) {
     eps_ = o_.distance_tolerance_ * size_;
     half_ = std::clamp(o_.neighbourhood_ / 2, 1, 31);
   }
 
-  std::vector<Match> run() {
+  std::vector<Match> run(int threads) {
     classify_samples();
     measure_edges();
     build_indices();
-    std::vector<Match> out;
+    // The sources, in order (the random skipping is sequential), then matched in chunks whose
+    // results are concatenated in order: the same matches on any number of threads.
+    std::vector<std::uint32_t> sources;
     std::mt19937_64 rng(o_.seed_);
     for (const SampleRun& run : s_.runs_) {
       int skipped = 0;
@@ -71,9 +77,20 @@ class Matcher {
           continue;
         }
         skipped = 0;
-        match_source(static_cast<std::uint32_t>(i), out);
+        sources.push_back(static_cast<std::uint32_t>(i));
       }
     }
+    const std::size_t chunks = (sources.size() + kChunk - 1) / kChunk;
+    std::vector<std::vector<Match>> found(chunks);
+    parallel_for(chunks, threads, [&](std::size_t c) {
+      const std::size_t end = std::min(sources.size(), (c + 1) * kChunk);
+      for (std::size_t k = c * kChunk; k < end; ++k) match_source(sources[k], found[c]);
+    });
+    std::vector<Match> out;
+    std::size_t total = 0;
+    for (const auto& f : found) total += f.size();
+    out.reserve(total);
+    for (const auto& f : found) out.insert(out.end(), f.begin(), f.end());
     return out;
   }
 
@@ -209,7 +226,7 @@ class Matcher {
     return out;
   }
 
-  void match_source(std::uint32_t i, std::vector<Match>& out) {
+  void match_source(std::uint32_t i, std::vector<Match>& out) const {
     const double eps_s = o_.signature_tolerance_;
     if (corner_[i]) {
       const double t = std::abs(s_.turn_[i]);
@@ -240,7 +257,7 @@ class Matcher {
 
   /// Straight-line art has no curvature ratio: a scaled corner is recognised by the ratio of the
   /// edges on both sides (arc length to the previous and next corner), which must agree.
-  void try_corner_scaling(std::uint32_t i, std::uint32_t j, std::vector<Match>& out) {
+  void try_corner_scaling(std::uint32_t i, std::uint32_t j, std::vector<Match>& out) const {
     const Point ui = feature_[i], uj = feature_[j];
     const double phi = std::atan2(uj[Geom::Y], uj[Geom::X]) - std::atan2(ui[Geom::Y], ui[Geom::X]);
     const Point ti = -Geom::rot90(s_.normal(i)), tj = -Geom::rot90(s_.normal(j));
@@ -256,7 +273,7 @@ class Matcher {
   }
 
   /// Rigid (or similarity with `scale`) and mirrored hypotheses aligning the feature directions.
-  void try_pair(std::uint32_t i, std::uint32_t j, double scale, std::vector<Match>& out) {
+  void try_pair(std::uint32_t i, std::uint32_t j, double scale, std::vector<Match>& out) const {
     const Point ui = feature_[i], uj = feature_[j];
     const double bi = std::atan2(ui[Geom::Y], ui[Geom::X]);
     const double bj = std::atan2(uj[Geom::Y], uj[Geom::X]);
@@ -364,27 +381,28 @@ class Matcher {
     std::array<double, 64> off{};
     std::array<long, 64> idx{};
     if (!offsets(i, off, idx)) return false;
-    std::vector<Point> from, to;
-    std::vector<double> along;
+    // Fixed buffers: refine runs for every pair that passes the quick test.
+    std::array<Point, 64> from, f, to;
+    std::array<double, 64> along;
+    std::size_t count = 0;
     for (int k = -half_; k <= half_; ++k) {
       const long a = idx[std::size_t(k + half_)];
       if (a < 0) continue;
-      from.push_back(s_.point(a));
-      along.push_back(h.direction_ * h.scale_ * off[std::size_t(k + half_)]);
+      from[count] = s_.point(a);
+      along[count++] = h.direction_ * h.scale_ * off[std::size_t(k + half_)];
     }
     const bool with_scale = h.scale_ != 1.0;
     const double step = s_.spacing_ * h.scale_;
     auto evaluate = [&](double phase, TransformFit& fit) {
-      to.clear();
-      std::vector<Point> f;
-      for (std::size_t k = 0; k < along.size(); ++k) {
+      std::size_t used = 0;
+      for (std::size_t k = 0; k < count; ++k) {
         Point q;
         if (!s_.point_along(j, along[k] + phase, q)) continue;
-        f.push_back(from[k]);
-        to.push_back(q);
+        f[used] = from[k];
+        to[used++] = q;
       }
-      if (int(f.size()) < needed(i) + 1) return false;
-      fit = fit_similarity(f, to, h.mirrored_, with_scale);
+      if (int(used) < needed(i) + 1) return false;
+      fit = fit_similarity({f.data(), used}, {to.data(), used}, h.mirrored_, with_scale);
       return fit.ok_;
     };
     constexpr std::array<double, 7> kPhases = {-0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75};
@@ -445,9 +463,9 @@ class Matcher {
 
 }  // namespace
 
-std::vector<Match> match(const Samples& samples, const MatchOptions& options) {
+std::vector<Match> match(const Samples& samples, const MatchOptions& options, int threads) {
   if (samples.size() == 0) return {};
-  return Matcher(samples, options).run();
+  return Matcher(samples, options).run(threads);
 }
 
 }  // namespace vecsym

@@ -19,6 +19,8 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"translation", "look for translational symmetries", &o.match_.translation_});
   v(OptionInfo{"scaling", "look for scaling symmetries", &o.match_.scaling_});
   v(OptionInfo{"corners", "use corners as features (straight-line art)", &o.match_.corners_});
+  v(OptionInfo{"threads", "worker threads; 0: the hardware concurrency, at most 2 (results do not depend on it)",
+               &o.threads_, false});
   // Reading the document.
   v(OptionInfo{"max-use-depth", "longest chain of nested <use> followed", &o.scan_.max_use_depth_});
   v(OptionInfo{"max-use-elements", "most elements instantiated through <use> in one document",

@@ -3,6 +3,8 @@
 
 #include <chrono>
 
+#include "parallel.h"
+
 namespace vecsym {
 namespace {
 
@@ -39,9 +41,10 @@ Detection detect(const Document& document, const DetectOptions& options) {
   }
   d.samples_ = sample(d.scene_, options.sample_);
   clock.lap("sample");
-  d.matches_ = match(d.samples_, options.match_);
+  const int threads = effective_threads(options.threads_);
+  d.matches_ = match(d.samples_, options.match_, threads);
   clock.lap("match");
-  d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, options.symmetry_);
+  d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, options.symmetry_, threads);
   clock.lap("symmetry");
   if (options.arrangements_) {
     d.elements_ = find_elements(d.scene_, d.samples_, d.matches_, d.symmetries_, options.element_);

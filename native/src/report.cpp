@@ -51,6 +51,7 @@ json id_list(const std::vector<std::size_t>& indices, std::string (*make)(std::s
 json parameters(const DetectOptions& options) {
   json p = json::object();
   for_each_option(options, [&](const OptionInfo& info) {
+    if (!info.result_) return;
     std::visit([&](auto* ref) {
       using T = std::remove_pointer_t<decltype(ref)>;
       if constexpr (std::is_same_v<T, double>) p[info.name_] = clean(*ref);

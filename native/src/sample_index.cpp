@@ -1,18 +1,46 @@
 #include "sample_index.h"
 
 #include <algorithm>
-#include <cmath>
+#include <array>
+#include <limits>
+#include <utility>
 
 namespace vecsym {
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
 
 SampleIndex::SampleIndex(const Samples& samples) : s_(samples) {
-  std::vector<Value> values;
-  values.reserve(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i)
-    values.emplace_back(BPoint(samples.x_[i], samples.y_[i]), static_cast<std::uint32_t>(i));
-  tree_ = decltype(tree_)(values.begin(), values.end());  // packing: deterministic layout
+  const std::size_t n = samples.size();
+  if (n == 0) return;
+  double x1 = samples.x_[0], y1 = samples.y_[0];
+  x0_ = x1;
+  y0_ = y1;
+  for (std::size_t i = 1; i < n; ++i) {
+    x0_ = std::min(x0_, samples.x_[i]);
+    y0_ = std::min(y0_, samples.y_[i]);
+    x1 = std::max(x1, samples.x_[i]);
+    y1 = std::max(y1, samples.y_[i]);
+  }
+  const double w = x1 - x0_, h = y1 - y0_;
+  double cell = samples.spacing_ > 0 ? samples.spacing_ : std::max({w, h, 1.0}) / 64.0;
+  const double max_cells = std::max(1024.0, kCellsPerSample * double(n));
+  const double cells = (w / cell + 1) * (h / cell + 1);
+  if (cells > max_cells) cell *= std::sqrt(cells / max_cells);
+  if (!(cell > 0) || !std::isfinite(cell)) cell = 1.0;
+  inv_cell_ = 1.0 / cell;
+  nx_ = static_cast<long>(std::floor(w * inv_cell_)) + 1;
+  ny_ = static_cast<long>(std::floor(h * inv_cell_)) + 1;
+  // Counting sort by cell: within a cell, samples stay in ascending index order.
+  std::vector<std::uint32_t> cell_index(n);
+  start_.assign(std::size_t(nx_ * ny_) + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const long cx = std::clamp(cell_of(samples.x_[i], x0_, nx_), 0L, nx_ - 1);
+    const long cy = std::clamp(cell_of(samples.y_[i], y0_, ny_), 0L, ny_ - 1);
+    cell_index[i] = static_cast<std::uint32_t>(cy * nx_ + cx);
+    ++start_[cell_index[i] + 1];
+  }
+  for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+  items_.resize(n);
+  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) items_[fill[cell_index[i]]++] = static_cast<std::uint32_t>(i);
 }
 
 namespace {
@@ -27,21 +55,45 @@ Point closest_on_segment(Point a, Point b, Point p) {
 
 bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uint32_t& hit,
                             Point& foot) const {
+  if (items_.empty()) return false;
   const Point q = s_.point(i) * t;
-  const Point n = s_.normal(i) * t.withoutTranslation();
-  const double nlen = Geom::L2(n);
-  std::vector<Value> hits;
-  tree_.query(bgi::nearest(BPoint(q[Geom::X], q[Geom::Y]), 4), std::back_inserter(hits));
+  const double qx = q[Geom::X], qy = q[Geom::Y];
+  if (!std::isfinite(qx) || !std::isfinite(qy)) return false;
   // A sample up to one spacing further away can still have the curve pass within tol of q.
   const double reach = tol + s_.spacing_;
-  std::vector<std::pair<double, std::uint32_t>> sorted;
-  for (const Value& v : hits) {
-    const double d = std::hypot(bg::get<0>(v.first) - q[Geom::X], bg::get<1>(v.first) - q[Geom::Y]);
-    if (d < reach) sorted.emplace_back(d, v.second);
-  }
-  std::sort(sorted.begin(), sorted.end());
+  const long cx0 = std::max(0L, cell_of(qx - reach, x0_, nx_));
+  const long cx1 = std::min(nx_ - 1, cell_of(qx + reach, x0_, nx_));
+  const long cy0 = std::max(0L, cell_of(qy - reach, y0_, ny_));
+  const long cy1 = std::min(ny_ - 1, cell_of(qy + reach, y0_, ny_));
+  if (cx0 > cx1 || cy0 > cy1) return false;
+  // The kCandidates nearest samples within reach, by (distance, index).
+  std::array<std::pair<double, std::uint32_t>, kCandidates> near;
+  std::size_t count = 0;
+  const double reach2 = reach * reach * (1 + 1e-9);  // prefilter only; hypot decides
+  for (long cy = cy0; cy <= cy1; ++cy)
+    for (long cx = cx0; cx <= cx1; ++cx) {
+      const std::size_t c = std::size_t(cy * nx_ + cx);
+      for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
+        const std::uint32_t j = items_[k];
+        const double dx = s_.x_[j] - qx, dy = s_.y_[j] - qy;
+        if (dx * dx + dy * dy > reach2) continue;
+        const double d = std::hypot(dx, dy);
+        if (!(d < reach)) continue;
+        const std::pair<double, std::uint32_t> entry(d, j);
+        if (count == kCandidates && !(entry < near[kCandidates - 1])) continue;
+        std::size_t at = count < kCandidates ? count++ : kCandidates - 1;
+        while (at > 0 && entry < near[at - 1]) {
+          near[at] = near[at - 1];
+          --at;
+        }
+        near[at] = entry;
+      }
+    }
+  const Point n = s_.normal(i) * t.withoutTranslation();
+  const double nlen = Geom::L2(n);
   constexpr double kCos30 = 0.8660254037844386;
-  for (const auto& [d, j] : sorted) {
+  for (std::size_t c = 0; c < count; ++c) {
+    const auto [d, j] = near[c];
     const bool corner = ((s_.flags_[i] | s_.flags_[j]) & kCornerFlag) != 0;
     if (!corner && nlen > 0 && std::abs(Geom::dot(n / nlen, s_.normal(j))) < kCos30) continue;
     // Foot of q on the curve through j: project on the chords to the neighbours, then refine on

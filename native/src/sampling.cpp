@@ -332,15 +332,39 @@ bool Samples::point_along(std::size_t i, double offset, Point& out) const {
   const double length = run.length_;
   double target = arclen_[i] + offset;
   if (run.closed_) {
-    target = std::fmod(target, length);
-    if (target < 0) target += length;
+    if (target < 0 || target >= length) {  // fmod is exact, and the identity, inside [0, length)
+      target = std::fmod(target, length);
+      if (target < 0) target += length;
+    }
   } else if (target < -1e-9 * length || target > arclen_[run.end_ - 1] + 1e-9 * length) {
     return false;
   }
-  // Samples a, b around the target (b wraps to the run start on closed runs).
-  auto first = arclen_.begin() + static_cast<long>(run.begin_);
-  auto last = arclen_.begin() + static_cast<long>(run.end_);
-  std::size_t b = static_cast<std::size_t>(std::upper_bound(first, last, target) - arclen_.begin());
+  // Samples a, b around the target (b wraps to the run start on closed runs): the upper bound of
+  // the target in the run, galloping outwards from i first since offsets are mostly a few
+  // spacings (a binary search over the whole run was a hot spot of matching, §4.3).
+  const long begin = static_cast<long>(run.begin_), end = static_cast<long>(run.end_);
+  const long from = static_cast<long>(i);
+  long lo, hi;  // the bound lies in [lo, hi]
+  if (arclen_[i] <= target) {
+    lo = hi = from + 1;
+    for (long step = 1; hi < end && arclen_[std::size_t(hi)] <= target;) {
+      lo = hi + 1;
+      step *= 2;
+      hi = std::min(end, from + step);
+    }
+  } else {
+    hi = from;
+    lo = from - 1;
+    for (long step = 1; lo >= begin && arclen_[std::size_t(lo)] > target;) {
+      hi = lo;
+      step *= 2;
+      lo = from - step;
+      if (lo < begin && hi > begin) lo = begin;
+    }
+    lo = std::max(lo + 1, begin);
+  }
+  std::size_t b = static_cast<std::size_t>(
+      std::upper_bound(arclen_.begin() + lo, arclen_.begin() + hi, target) - arclen_.begin());
   std::size_t a;
   double s0, s1;
   if (b == run.begin_) {

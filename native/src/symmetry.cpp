@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "mean_shift.h"
+#include "parallel.h"
 #include "sample_index.h"
 #include "transform_fit.h"
 
@@ -116,28 +117,34 @@ struct Candidate {
 class Detector {
  public:
   Detector(const Scene& scene, const Samples& samples, const std::vector<Match>& matches,
-           const SymmetryOptions& options)
-      : scene_(scene), s_(samples), matches_(matches), o_(options), index_(samples) {
+           const SymmetryOptions& options, int threads)
+      : scene_(scene), s_(samples), matches_(matches), o_(options), index_(samples), threads_(threads) {
     size_ = samples.scale_.scene_size_ > 0 ? samples.scale_.scene_size_ : 1.0;
     eps_ = o_.distance_tolerance_ * size_;
     tight_ = std::min(eps_, o_.verify_tolerance_ * size_);
     ref_ = scene.bbox_ ? scene.bbox_->midpoint() : Point(0, 0);
-    mark_.assign(samples.size(), 0);
     group_shapes();
     shape_length_.assign(scene.curves_.size(), 0.0);
     for (const SampleRun& run : samples.runs_) shape_length_[shape_[run.curve_]] += run.length_;
   }
 
   std::vector<Symmetry> run() {
-    std::vector<Candidate> verified;
-    for (SymmetryType type : {SymmetryType::kReflection, SymmetryType::kRotation,
-                              SymmetryType::kTranslation, SymmetryType::kScaling}) {
-      std::vector<Candidate> found = cluster(type);
+    // The four spaces are independent: one task each, combined in this order.
+    constexpr SymmetryType kTypes[] = {SymmetryType::kReflection, SymmetryType::kRotation,
+                                       SymmetryType::kTranslation, SymmetryType::kScaling};
+    std::vector<std::vector<Candidate>> per_type(std::size(kTypes));
+    parallel_for(per_type.size(), threads_, [&](std::size_t k) {
+      const SymmetryType type = kTypes[k];
+      Marks marks(s_.size());
+      std::vector<Candidate> found = cluster(type, marks);
       found = deduplicate(std::move(found));
       if (type == SymmetryType::kRotation) found = merge_rotations(std::move(found));
       if (type == SymmetryType::kTranslation) found = merge_translations(std::move(found));
+      per_type[k] = std::move(found);
+    });
+    std::vector<Candidate> verified;
+    for (std::vector<Candidate>& found : per_type)
       for (Candidate& c : found) verified.push_back(std::move(c));
-    }
     std::vector<Symmetry> out;
     for (const Candidate& c : drop_equivalent(std::move(verified))) out.push_back(to_symmetry(c));
     return out;
@@ -149,6 +156,7 @@ class Detector {
   const std::vector<Match>& matches_;
   const SymmetryOptions& o_;
   SampleIndex index_;
+  int threads_ = 1;
   double size_ = 1.0, eps_ = 0.01, tight_ = 0.001;
   Point ref_;
   std::vector<std::size_t> shape_;    ///< per scene curve: its shape (a representative curve)
@@ -203,11 +211,15 @@ class Detector {
   }
   std::vector<long> curve_run_;                        ///< per scene curve: its sample run or −1
   std::vector<std::vector<std::size_t>> shape_curves_;  ///< per representative: its curves
-  std::vector<std::uint32_t> mark_;  ///< generation marks for "visited"
-  std::uint32_t generation_ = 0;
+  /// Generation marks for "visited" while growing patches, one set per task.
+  struct Marks {
+    explicit Marks(std::size_t n) : mark_(n, 0) {}
+    std::vector<std::uint32_t> mark_;
+    std::uint32_t generation_ = 0;
+  };
 
   /// Points of one transformation space (in bandwidth units) with seam twins; mean-shift; verify.
-  std::vector<Candidate> cluster(SymmetryType type) {
+  std::vector<Candidate> cluster(SymmetryType type, Marks& marks) const {
     const double bp = o_.bandwidth_position_ * size_, ba = o_.bandwidth_angle_,
                  bl = o_.bandwidth_log_scale_;
     std::vector<double> pts;
@@ -286,7 +298,7 @@ class Detector {
       Candidate cand;
       cand.params_ = p;
       cand.seeds_ = std::move(seeds);
-      if (verify(cand)) out.push_back(std::move(cand));
+      if (verify(cand, marks)) out.push_back(std::move(cand));
     }
     return out;
   }
@@ -304,11 +316,13 @@ class Detector {
   /// Grow patches from the seeds under T (Mitra et al. 2006): walk along each seed's run in both
   /// directions while samples map onto samples; stop after two misses in a row.
   void grow(const Affine& t, double tolerance, const std::vector<std::uint32_t>& seeds,
-            std::vector<std::uint32_t>& a, std::vector<std::uint32_t>& b, std::vector<Point>& foot) {
+            std::vector<std::uint32_t>& a, std::vector<std::uint32_t>& b, std::vector<Point>& foot,
+            Marks& marks) const {
     a.clear();
     b.clear();
     foot.clear();
-    ++generation_;
+    std::vector<std::uint32_t>& mark = marks.mark_;
+    const std::uint32_t generation = ++marks.generation_;
     const double tol = tolerance * std::max(1.0, similarity_scale(t));
     auto visit = [&](std::size_t i) -> bool {
       std::uint32_t hit;
@@ -320,16 +334,16 @@ class Detector {
       return true;
     };
     for (std::uint32_t seed : seeds) {
-      if (mark_[seed] == generation_) continue;
-      mark_[seed] = generation_;
+      if (mark[seed] == generation) continue;
+      mark[seed] = generation;
       if (!visit(seed)) continue;
       const SampleRun& run = s_.runs_[s_.run_[seed]];
       for (int dir = -1; dir <= 1; dir += 2) {
         int misses = 0;
         for (long k = 1; k < long(run.size()); ++k) {
           const long nb = s_.neighbour(seed, dir * k);
-          if (nb < 0 || mark_[nb] == generation_) break;
-          mark_[nb] = generation_;
+          if (nb < 0 || mark[nb] == generation) break;
+          mark[nb] = generation;
           if (visit(std::size_t(nb))) {
             misses = 0;
           } else if (++misses >= 2) {
@@ -348,8 +362,8 @@ class Detector {
       for (std::size_t curve : shape_curves_[shape]) {
         const SampleRun& run = s_.runs_[std::size_t(curve_run_[curve])];
         for (std::size_t i = run.begin_; i < run.end_; ++i) {
-          if (mark_[i] == generation_) continue;
-          mark_[i] = generation_;
+          if (mark[i] == generation) continue;
+          mark[i] = generation;
           visit(i);
         }
       }
@@ -394,7 +408,7 @@ class Detector {
   }
 
   /// Verify a mode: grow, refit, regrow; fill patches, score and final parameters.
-  bool verify(Candidate& c) {
+  bool verify(Candidate& c, Marks& marks) const {
     const SymmetryType type = c.params_.type_;
     Affine t = transform_of(c.params_, ref_);
     std::vector<std::uint32_t> a, b;
@@ -407,11 +421,11 @@ class Detector {
     schedule.push_back(tight_);
     schedule.push_back(tight_);
     for (double tol : schedule) {
-      grow(t, tol, c.seeds_, a, b, foot);
+      grow(t, tol, c.seeds_, a, b, foot, marks);
       if (a.size() < 3) return false;
       t = refit(type, a, foot, t);
     }
-    grow(t, tight_, c.seeds_, a, b, foot);
+    grow(t, tight_, c.seeds_, a, b, foot, marks);
     c.transform_ = t;
     c.params_ = params_of(type, t, ref_);
     if (trivial(c.params_)) return false;
@@ -425,7 +439,7 @@ class Detector {
   /// through the map, so a scaled copy counts its full length). Per shape, not per node:
   /// instances written as subpaths of one path still count in full, while a single stroke of a
   /// motif that happens to be symmetric does not make the motif symmetric.
-  bool score(Candidate& c) {
+  bool score(Candidate& c) const {
     const double scale = similarity_scale(c.transform_);
     double length_a = 0.0, moved = 0.0;
     std::vector<std::size_t> curves_a, curves_b;
@@ -663,9 +677,9 @@ class Detector {
 
 std::vector<Symmetry> detect_symmetries(const Scene& scene, const Samples& samples,
                                         const std::vector<Match>& matches,
-                                        const SymmetryOptions& options) {
+                                        const SymmetryOptions& options, int threads) {
   if (samples.size() == 0 || matches.empty()) return {};
-  return Detector(scene, samples, matches, options).run();
+  return Detector(scene, samples, matches, options, threads).run();
 }
 
 }  // namespace vecsym

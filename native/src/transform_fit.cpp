@@ -4,8 +4,8 @@
 
 namespace vecsym {
 
-TransformFit fit_similarity(const std::vector<Point>& from, const std::vector<Point>& to,
-                            bool mirrored, bool with_scale, const std::vector<double>& weights) {
+TransformFit fit_similarity(std::span<const Point> from, std::span<const Point> to, bool mirrored,
+                            bool with_scale, std::span<const double> weights) {
   TransformFit fit;
   const std::size_t n = std::min(from.size(), to.size());
   if (n == 0) return fit;

@@ -2,6 +2,7 @@
 /// Least-squares fits of 2-D similarity transforms to point correspondences (closed form, the
 /// 2-D case of Umeyama 1991). Matching (§4.3) fits each neighbourhood; verification refits each
 /// symmetry to its grown patches.
+#include <span>
 #include <vector>
 
 #include "vecsym/geometry.h"
@@ -18,9 +19,10 @@ struct TransformFit {
 };
 
 /// Best map from → to of the form x ↦ s·R·[F]·x + t, F = mirror (x, −y) when `mirrored`, s fixed to
-/// 1 unless `with_scale`. Optional weights (empty: all 1).
-TransformFit fit_similarity(const std::vector<Point>& from, const std::vector<Point>& to,
-                            bool mirrored, bool with_scale, const std::vector<double>& weights = {});
+/// 1 unless `with_scale`. Optional weights (empty: all 1). Spans, so that hot callers can fit
+/// from fixed buffers without allocating.
+TransformFit fit_similarity(std::span<const Point> from, std::span<const Point> to, bool mirrored,
+                            bool with_scale, std::span<const double> weights = {});
 
 /// Rotation angle (radians) of the linear part of a similarity; for a mirrored one, the angle of
 /// R in R·F.

@@ -102,6 +102,13 @@ Point PathFrame::to_straight(Point p) const {
   return Point(best_s, side >= 0 ? best : -best);
 }
 
+bool PathFrame::near(const Geom::Rect& box, double distance) const {
+  if (points_.size() < 2) return true;
+  const BBox query(BPoint(box.left() - distance, box.top() - distance),
+                   BPoint(box.right() + distance, box.bottom() + distance));
+  return index_->tree_.qbegin(bgi::intersects(query)) != index_->tree_.qend();
+}
+
 Point PathFrame::to_plane(Point q) const {
   if (points_.size() < 2) return points_.empty() ? Point(0, 0) : points_.front();
   const double s = q.x();
@@ -130,6 +137,10 @@ Scene unwarp_scene(const Scene& scene, const PathFrame& frame, double band, doub
   out.viewbox_ = scene.viewbox_;
   out.size_ = scene.size_;
   for (const SceneCurve& curve : scene.curves_) {
+    // A point in the band lies within √2·band of the path (beyond the ends: of an end point), so
+    // a curve whose bounds stay further away has none.
+    const Geom::OptRect bounds = curve.path_.boundsFast();
+    if (bounds && !frame.near(*bounds, 1.5 * band)) continue;
     // Dense points along the curve, mapped; runs of in-band points become curves.
     std::vector<Point> mapped;
     std::vector<bool> inside;

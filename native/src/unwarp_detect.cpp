@@ -3,8 +3,13 @@
 // through PathFrame::to_plane.
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+#include "parallel.h"
 #include "vecsym/pipeline.h"
 #include "vecsym/smooth_path.h"
 
@@ -46,6 +51,92 @@ double tangent_angle_deg(const PathFrame& frame, double s) {
   return std::atan2(t.y(), t.x()) / kDegree;
 }
 
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using BBox = bg::model::box<BPoint>;
+
+/// The bounds of the scene's curves in an rtree, so that each path looks only at the curves
+/// near it instead of carrying every curve of the scene into its frame.
+class CurveBoxes {
+ public:
+  explicit CurveBoxes(const Scene& scene) {
+    std::vector<std::pair<BBox, std::size_t>> boxes;
+    for (std::size_t c = 0; c < scene.curves_.size(); ++c)
+      if (const Geom::OptRect b = scene.curves_[c].path_.boundsFast())
+        boxes.emplace_back(BBox(BPoint(b->left(), b->top()), BPoint(b->right(), b->bottom())), c);
+    tree_ = decltype(tree_)(boxes.begin(), boxes.end());
+  }
+  /// Curves whose bounds come within `distance` of `box`, in scene order. (A curve without
+  /// bounds has no points, so it never reaches a band.)
+  std::vector<std::size_t> near(const Geom::Rect& box, double distance) const {
+    std::vector<std::pair<BBox, std::size_t>> hits;
+    tree_.query(bgi::intersects(BBox(BPoint(box.left() - distance, box.top() - distance),
+                                     BPoint(box.right() + distance, box.bottom() + distance))),
+                std::back_inserter(hits));
+    std::vector<std::size_t> out;
+    out.reserve(hits.size());
+    for (const auto& h : hits) out.push_back(h.second);
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+ private:
+  bgi::rtree<std::pair<BBox, std::size_t>, bgi::rstar<16>> tree_;
+};
+
+/// What detection finds in the straightened band around one arrangement's path.
+struct Straightened {
+  double step_ = 0.0;
+  std::optional<PathFrame> frame_;  ///< empty: nothing to look at around this path
+  Elements elements_;
+  std::vector<Arrangement> found_;
+};
+
+/// Detection in the straightened band around `base`'s path. Reads `d` only, so that the paths
+/// can be straightened in parallel before their findings are merged in order.
+Straightened straighten(const Detection& d, const CurveBoxes& boxes, const Arrangement& base,
+                        const DetectOptions& options, int threads) {
+  const Scene& scene = d.scene_;
+  Straightened out;
+  {
+    double size = 0;
+    for (std::size_t e : base.elements_) size += element_size(d.elements_.elements_[e]);
+    size /= static_cast<double>(base.elements_.size());
+    const double band = options.unwarp_.band_ * size;
+    const double step = std::max(d.samples_.spacing_ * options.unwarp_.resolution_, 1e-9 * scene.size_);
+    const PathFrame frame(base.path_, step);
+    out.step_ = step;
+
+    // The band without the arrangement's own curves: they would only be found again. Only
+    // curves near the path can reach the band (a point of it lies within √2·band of the path);
+    // the stages read the curves and the scene size, not the nodes.
+    SourceKey own;
+    for (std::size_t e : base.elements_) {
+      const Element& el = d.elements_.elements_[e];
+      if (el.whole_subpaths_) for (const auto& k : key_of(el)) own.insert(k);
+    }
+    Scene source;
+    source.size_ = scene.size_;
+    source.viewbox_ = scene.viewbox_;
+    if (const Geom::OptRect reach = base.path_.boundsFast())
+      for (std::size_t c : boxes.near(*reach, 1.5 * band)) {
+        const SceneCurve& curve = scene.curves_[c];
+        if (!own.count({curve.node_, curve.subpath_})) source.curves_.push_back(curve);
+      }
+    Scene flat = unwarp_scene(source, frame, band, step);
+    if (flat.curves_.empty()) return out;
+
+    const Samples samples = sample(flat, options.sample_);
+    const std::vector<Match> matches = match(samples, options.match_, threads);
+    const std::vector<Symmetry> symmetries = detect_symmetries(flat, samples, matches, options.symmetry_, threads);
+    out.elements_ = find_elements(flat, samples, matches, symmetries, options.element_);
+    out.found_ = find_arrangements(out.elements_, options.arrangement_, scene.size_);
+    out.frame_.emplace(frame);
+  }
+  return out;
+}
+
 }  // namespace
 
 void detect_unwarped(Detection& d, const DetectOptions& options) {
@@ -56,34 +147,24 @@ void detect_unwarped(Detection& d, const DetectOptions& options) {
   std::map<SourceKey, std::size_t> known;
   for (std::size_t i = 0; i < d.elements_.elements_.size(); ++i) known.emplace(key_of(d.elements_.elements_[i]), i);
 
+  // The paths in parallel (each stage inside on one thread, unless there are fewer paths than
+  // threads), then their findings merged in path order as if found one after the other.
+  const int threads = effective_threads(options.threads_);
+  const int inner = primary < std::size_t(threads) ? threads : 1;
+  const CurveBoxes boxes(scene);
+  std::vector<Straightened> runs(primary);
+  parallel_for(primary, threads, [&](std::size_t ai) {
+    const Arrangement& base = d.arrangements_[ai];
+    if (base.path_.empty() || base.elements_.size() < 2) return;
+    runs[ai] = straighten(d, boxes, base, options, inner);
+  });
+
   for (std::size_t ai = 0; ai < primary; ++ai) {
-    const Arrangement base = d.arrangements_[ai];  // copy: d.arrangements_ grows below
-    if (base.path_.empty() || base.elements_.size() < 2) continue;
-    double size = 0;
-    for (std::size_t e : base.elements_) size += element_size(d.elements_.elements_[e]);
-    size /= static_cast<double>(base.elements_.size());
-    const double band = options.unwarp_.band_ * size;
-    const double step = std::max(d.samples_.spacing_ * options.unwarp_.resolution_, 1e-9 * scene.size_);
-    const PathFrame frame(base.path_, step);
-
-    // The band without the arrangement's own curves: they would only be found again.
-    Scene source = scene;
-    SourceKey own;
-    for (std::size_t e : base.elements_) {
-      const Element& el = d.elements_.elements_[e];
-      if (el.whole_subpaths_) for (const auto& k : key_of(el)) own.insert(k);
-    }
-    source.curves_.erase(std::remove_if(source.curves_.begin(), source.curves_.end(),
-                                        [&](const SceneCurve& c) { return own.count({c.node_, c.subpath_}) > 0; }),
-                         source.curves_.end());
-    Scene flat = unwarp_scene(source, frame, band, step);
-    if (flat.curves_.empty()) continue;
-
-    const Samples samples = sample(flat, options.sample_);
-    const std::vector<Match> matches = match(samples, options.match_);
-    const std::vector<Symmetry> symmetries = detect_symmetries(flat, samples, matches, options.symmetry_);
-    const Elements elements = find_elements(flat, samples, matches, symmetries, options.element_);
-    std::vector<Arrangement> found = find_arrangements(elements, options.arrangement_, scene.size_);
+    if (!runs[ai].frame_) continue;
+    const PathFrame& frame = *runs[ai].frame_;
+    const double step = runs[ai].step_;
+    const Elements& elements = runs[ai].elements_;
+    std::vector<Arrangement>& found = runs[ai].found_;
 
     std::map<std::size_t, std::size_t> class_map;  // straightened class -> document class
     for (Arrangement& f : found) {

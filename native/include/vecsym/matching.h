@@ -49,6 +49,7 @@ struct MatchOptions {
 };
 
 /// Find all valid matches (paper §4.3). Deterministic for a given seed.
-std::vector<Match> match(const Samples& samples, const MatchOptions& options = {});
+/// `threads`: sources are matched in chunks on that many threads; the result is the same.
+std::vector<Match> match(const Samples& samples, const MatchOptions& options = {}, int threads = 1);
 
 }  // namespace vecsym

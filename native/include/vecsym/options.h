@@ -17,6 +17,9 @@ struct OptionInfo {
   const char* name_;   ///< command-line name without dashes, e.g. "sample-spacing"
   const char* help_;   ///< one line; the default is appended by the caller
   OptionRef ref_;
+  /// False for options that change only how fast detection runs, never what it finds (left out
+  /// of the report's "parameters", so that reports compare equal).
+  bool result_ = true;
 };
 
 /// Call `visit` for every option of `options`, in a fixed order.

@@ -27,6 +27,9 @@ struct DetectOptions {
   bool symmetries_ = true;     ///< report symmetries
   bool arrangements_ = true;   ///< find elements and arrangements
   bool unwarping_ = true;      ///< §4.8: detect again in the straightened space around each path
+  /// Worker threads for independent work (matching sources, transformation spaces, un-warped
+  /// paths); 0 (default): the hardware concurrency, at most 2. Results do not depend on it.
+  int threads_ = 0;
 };
 
 struct Detection {

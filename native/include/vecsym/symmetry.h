@@ -67,8 +67,9 @@ struct SymmetryOptions {
 
 /// Cluster the matches in four transformation spaces, verify each mode by growing patches,
 /// merge rotation multiples into cyclic orders and translation multiples into the base period.
+/// `threads`: the four spaces are clustered and verified on that many threads; same result.
 std::vector<Symmetry> detect_symmetries(const Scene& scene, const Samples& samples,
                                         const std::vector<Match>& matches,
-                                        const SymmetryOptions& options = {});
+                                        const SymmetryOptions& options = {}, int threads = 1);
 
 }  // namespace vecsym

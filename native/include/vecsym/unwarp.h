@@ -25,6 +25,9 @@ class PathFrame {
   /// Unit tangent at arc length s (constant beyond the ends).
   Point tangent(double s) const;
   double length() const { return arclen_.empty() ? 0.0 : arclen_.back(); }
+  /// Whether the path may pass within `distance` of `box` (conservative: by the boxes of the
+  /// polyline's segments). Lets unwarp_scene skip curves far from the band.
+  bool near(const Geom::Rect& box, double distance) const;
 
  private:
   std::vector<Point> points_;
