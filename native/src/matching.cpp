@@ -350,6 +350,11 @@ class Matcher {
   /// Eq. 2 on the raw samples (rigid) or on q's curve resampled at d_s·s (scaling).
   bool quick_test(std::size_t i, std::size_t j, const Hypothesis& h) const {
     const double tol = eps_ * h.scale_;
+    const double tol2 = tol * tol;  // squared distances: no square roots in the hottest test
+    auto far = [tol2](Point a, Point b) {
+      const double dx = a[Geom::X] - b[Geom::X], dy = a[Geom::Y] - b[Geom::Y];
+      return dx * dx + dy * dy >= tol2;
+    };
     int tested = 0;
     if (h.scale_ == 1.0) {
       for (int k = -half_; k <= half_; ++k) {
@@ -357,7 +362,7 @@ class Matcher {
         const long a = s_.neighbour(i, k), b = s_.neighbour(j, h.direction_ * k);
         if (a < 0 || b < 0) continue;
         ++tested;
-        if (Geom::L2(apply(h, i, j, s_.point(a)) - s_.point(b)) >= tol) return false;
+        if (far(apply(h, i, j, s_.point(a)), s_.point(b))) return false;
       }
       return tested >= needed(i);
     }
@@ -370,7 +375,7 @@ class Matcher {
       Point q;
       if (!s_.point_along(j, h.direction_ * h.scale_ * off[std::size_t(k + half_)], q)) continue;
       ++tested;
-      if (Geom::L2(apply(h, i, j, s_.point(a)) - q) >= tol) return false;
+      if (far(apply(h, i, j, s_.point(a)), q)) return false;
     }
     return tested >= needed(i);
   }

@@ -66,20 +66,18 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
   const long cy0 = std::max(0L, cell_of(qy - reach, y0_, ny_));
   const long cy1 = std::min(ny_ - 1, cell_of(qy + reach, y0_, ny_));
   if (cx0 > cx1 || cy0 > cy1) return false;
-  // The kCandidates nearest samples within reach, by (distance, index).
+  // The kCandidates nearest samples within reach, by (squared distance, index).
   std::array<std::pair<double, std::uint32_t>, kCandidates> near;
   std::size_t count = 0;
-  const double reach2 = reach * reach * (1 + 1e-9);  // prefilter only; hypot decides
+  const double reach2 = reach * reach;
   for (long cy = cy0; cy <= cy1; ++cy)
     for (long cx = cx0; cx <= cx1; ++cx) {
       const std::size_t c = std::size_t(cy * nx_ + cx);
       for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
         const std::uint32_t j = items_[k];
         const double dx = s_.x_[j] - qx, dy = s_.y_[j] - qy;
-        if (dx * dx + dy * dy > reach2) continue;
-        const double d = std::hypot(dx, dy);
-        if (!(d < reach)) continue;
-        const std::pair<double, std::uint32_t> entry(d, j);
+        const std::pair<double, std::uint32_t> entry(dx * dx + dy * dy, j);
+        if (!(entry.first < reach2)) continue;
         if (count == kCandidates && !(entry < near[kCandidates - 1])) continue;
         std::size_t at = count < kCandidates ? count++ : kCandidates - 1;
         while (at > 0 && entry < near[at - 1]) {
@@ -93,20 +91,20 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
   const double nlen = Geom::L2(n);
   constexpr double kCos30 = 0.8660254037844386;
   for (std::size_t c = 0; c < count; ++c) {
-    const auto [d, j] = near[c];
+    const auto [d2, j] = near[c];
     const bool corner = ((s_.flags_[i] | s_.flags_[j]) & kCornerFlag) != 0;
     if (!corner && nlen > 0 && std::abs(Geom::dot(n / nlen, s_.normal(j))) < kCos30) continue;
     // Foot of q on the curve through j: project on the chords to the neighbours, then refine on
     // the Hermite interpolant (exact repeats then land within a tiny tolerance).
-    double offset = 0.0, best = d;
+    double offset = 0.0, best2 = d2;
     for (long k : {-1L, 1L}) {
       const long nb = s_.neighbour(j, k);
       if (nb < 0) continue;
       const Point a = s_.point(j), b = s_.point(std::size_t(nb));
       const Point g = closest_on_segment(a, b, q);
-      const double e = Geom::L2(g - q);
-      if (e < best) {
-        best = e;
+      const double e2 = Geom::dot(g - q, g - q);
+      if (e2 < best2) {
+        best2 = e2;
         const double chord = Geom::L2(b - a);
         offset = chord > 0 ? k * chord * Geom::L2(g - a) / chord : 0.0;
       }
@@ -126,8 +124,7 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
       offset += step;
       f = next;
     }
-    best = Geom::L2(f - q);
-    if (best >= tol) continue;
+    if (Geom::dot(f - q, f - q) >= tol * tol) continue;
     hit = j;
     foot = f;
     return true;

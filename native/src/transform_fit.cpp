@@ -47,9 +47,13 @@ TransformFit fit_similarity(std::span<const Point> from, std::span<const Point> 
   fit.transform_ = Affine(l0, l1, l2, l3, t[Geom::X], t[Geom::Y]);
   fit.scale_ = scale;
   fit.angle_ = theta;
+  // The map written out (as Point * Affine computes it) rather than through lib2geom's
+  // out-of-line operator: this loop runs for every phase of every match refinement (§4.3).
   double sq = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
-    const double e = Geom::L2(from[k] * fit.transform_ - to[k]);
+    const Point p = from[k];
+    const double e = std::hypot(l0 * p[Geom::X] + l2 * p[Geom::Y] + t[Geom::X] - to[k][Geom::X],
+                                l1 * p[Geom::X] + l3 * p[Geom::Y] + t[Geom::Y] - to[k][Geom::Y]);
     sq += w(k) * e * e;
     fit.max_error_ = std::max(fit.max_error_, e);
   }

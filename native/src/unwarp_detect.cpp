@@ -99,41 +99,39 @@ Straightened straighten(const Detection& d, const CurveBoxes& boxes, const Arran
                         const DetectOptions& options, int threads) {
   const Scene& scene = d.scene_;
   Straightened out;
-  {
-    double size = 0;
-    for (std::size_t e : base.elements_) size += element_size(d.elements_.elements_[e]);
-    size /= static_cast<double>(base.elements_.size());
-    const double band = options.unwarp_.band_ * size;
-    const double step = std::max(d.samples_.spacing_ * options.unwarp_.resolution_, 1e-9 * scene.size_);
-    const PathFrame frame(base.path_, step);
-    out.step_ = step;
+  double size = 0;
+  for (std::size_t e : base.elements_) size += element_size(d.elements_.elements_[e]);
+  size /= static_cast<double>(base.elements_.size());
+  const double band = options.unwarp_.band_ * size;
+  const double step = std::max(d.samples_.spacing_ * options.unwarp_.resolution_, 1e-9 * scene.size_);
+  const PathFrame frame(base.path_, step);
+  out.step_ = step;
 
-    // The band without the arrangement's own curves: they would only be found again. Only
-    // curves near the path can reach the band (a point of it lies within √2·band of the path);
-    // the stages read the curves and the scene size, not the nodes.
-    SourceKey own;
-    for (std::size_t e : base.elements_) {
-      const Element& el = d.elements_.elements_[e];
-      if (el.whole_subpaths_) for (const auto& k : key_of(el)) own.insert(k);
-    }
-    Scene source;
-    source.size_ = scene.size_;
-    source.viewbox_ = scene.viewbox_;
-    if (const Geom::OptRect reach = base.path_.boundsFast())
-      for (std::size_t c : boxes.near(*reach, 1.5 * band)) {
-        const SceneCurve& curve = scene.curves_[c];
-        if (!own.count({curve.node_, curve.subpath_})) source.curves_.push_back(curve);
-      }
-    Scene flat = unwarp_scene(source, frame, band, step);
-    if (flat.curves_.empty()) return out;
-
-    const Samples samples = sample(flat, options.sample_);
-    const std::vector<Match> matches = match(samples, options.match_, threads);
-    const std::vector<Symmetry> symmetries = detect_symmetries(flat, samples, matches, options.symmetry_, threads);
-    out.elements_ = find_elements(flat, samples, matches, symmetries, options.element_);
-    out.found_ = find_arrangements(out.elements_, options.arrangement_, scene.size_);
-    out.frame_.emplace(frame);
+  // The band without the arrangement's own curves: they would only be found again. Only
+  // curves near the path can reach the band (a point of it lies within √2·band of the path);
+  // the stages read the curves and the scene size, not the nodes.
+  SourceKey own;
+  for (std::size_t e : base.elements_) {
+    const Element& el = d.elements_.elements_[e];
+    if (el.whole_subpaths_) for (const auto& k : key_of(el)) own.insert(k);
   }
+  Scene source;
+  source.size_ = scene.size_;
+  source.viewbox_ = scene.viewbox_;
+  if (const Geom::OptRect reach = base.path_.boundsFast())
+    for (std::size_t c : boxes.near(*reach, 1.5 * band)) {
+      const SceneCurve& curve = scene.curves_[c];
+      if (!own.count({curve.node_, curve.subpath_})) source.curves_.push_back(curve);
+    }
+  Scene flat = unwarp_scene(source, frame, band, step);
+  if (flat.curves_.empty()) return out;
+
+  const Samples samples = sample(flat, options.sample_);
+  const std::vector<Match> matches = match(samples, options.match_, threads);
+  const std::vector<Symmetry> symmetries = detect_symmetries(flat, samples, matches, options.symmetry_, threads);
+  out.elements_ = find_elements(flat, samples, matches, symmetries, options.element_);
+  out.found_ = find_arrangements(out.elements_, options.arrangement_, scene.size_);
+  out.frame_.emplace(frame);
   return out;
 }
 
