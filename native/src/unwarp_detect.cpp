@@ -87,6 +87,7 @@ class CurveBoxes {
 
 /// What detection finds in the straightened band around one arrangement's path.
 struct Straightened {
+  bool expired_ = false;  ///< not looked at: the time limit had passed (pipeline.h)
   double step_ = 0.0;
   std::optional<PathFrame> frame_;  ///< empty: nothing to look at around this path
   Elements elements_;
@@ -137,7 +138,7 @@ Straightened straighten(const Detection& d, const CurveBoxes& boxes, const Arran
 
 }  // namespace
 
-void detect_unwarped(Detection& d, const DetectOptions& options) {
+void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline& deadline) {
   const Scene& scene = d.scene_;
   const std::size_t primary = d.arrangements_.size();
   std::size_t next_id = primary;
@@ -152,12 +153,20 @@ void detect_unwarped(Detection& d, const DetectOptions& options) {
   const CurveBoxes boxes(scene);
   std::vector<Straightened> runs(primary);
   parallel_for(primary, threads, [&](std::size_t ai) {
+    if (deadline.expired()) {  // tasks start in path order: the later paths are skipped too
+      runs[ai].expired_ = true;
+      return;
+    }
     const Arrangement& base = d.arrangements_[ai];
     if (base.path_.empty() || base.elements_.size() < 2) return;
     runs[ai] = straighten(d, boxes, base, options, inner);
   });
 
   for (std::size_t ai = 0; ai < primary; ++ai) {
+    if (runs[ai].expired_) {
+      d.stopped_at_ = "unwarp";
+      break;
+    }
     if (!runs[ai].frame_) continue;
     const PathFrame& frame = *runs[ai].frame_;
     const double step = runs[ai].step_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "vecsym/arrangement.h"
+#include "vecsym/deadline.h"
 #include "vecsym/document.h"
 #include "vecsym/elements.h"
 #include "vecsym/matching.h"
@@ -30,6 +31,10 @@ struct DetectOptions {
   /// Worker threads for independent work (matching sources, transformation spaces, un-warped
   /// paths); 0 (default): the hardware concurrency, at most 2. Results do not depend on it.
   int threads_ = 0;
+  /// Wall-clock limit of one detection in seconds (default 30; 0: none). When it passes, detection
+  /// stops after the step it is in, keeps what it found and records where it stopped
+  /// (Detection::stopped_at_). Generous, so that normal drawings never reach it (issue 8).
+  double time_limit_ = 30.0;
 };
 
 struct Detection {
@@ -42,6 +47,8 @@ struct Detection {
   /// Wall time per stage in milliseconds ("scan", "sample", "match", "symmetry", "elements",
   /// "arrangements", "total").
   std::map<std::string, double> timing_ms_;
+  /// The stage that the time limit cut short ("" when detection ran to the end).
+  std::string stopped_at_;
 };
 
 Detection detect(const Document& document, const DetectOptions& options = {});
@@ -49,6 +56,7 @@ Detection detect(const Document& document, const DetectOptions& options = {});
 /// Paper §4.8, the last stage: for each arrangement found so far, straighten the band around
 /// its path, run sampling, matching, symmetries, elements and arrangements there, and append
 /// what is new (mapped back into the document) to `detection` with `unwarped_ = true`.
-void detect_unwarped(Detection& detection, const DetectOptions& options);
+/// Stops before the next path once `deadline` has passed (then stopped_at_ = "unwarp").
+void detect_unwarped(Detection& detection, const DetectOptions& options, const Deadline& deadline = {});
 
 }  // namespace vecsym
