@@ -14,7 +14,8 @@ packages=(cmake ninja-build g++ pkg-config
   libpugixml-dev libeigen3-dev libboost-dev nlohmann-json3-dev libcli11-dev catch2)
 if [ "$mode" = test ]; then
   packages+=(inkscape xvfb xauth librsvg2-bin imagemagick libxml2-utils python3-jsonschema openclipart-svg
-             clang libclang-rt-14-dev)
+             clang libclang-rt-14-dev
+             python3-lxml python3-cssselect python3-numpy)  # inkex (the bench's no-op effect)
 fi
 missing=()
 for p in "${packages[@]}"; do
