@@ -1,6 +1,8 @@
 // detect(): the stages in the order of DESIGN.md's pipeline, each timed.
 #include "vecsym/pipeline.h"
 
+#include "vecsym/gaps.h"
+
 #include <chrono>
 
 #include "parallel.h"
@@ -60,7 +62,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
     clock.lap("symmetry");
   }
   if (options.arrangements_ && go_on("elements")) {
-    d.elements_ = find_elements(d.scene_, d.samples_, d.matches_, d.symmetries_, options.element_);
+    d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, d.symmetries_, options);
     clock.lap("elements");
     if (go_on("arrangements")) {
       d.arrangements_ = find_arrangements(d.elements_, options.arrangement_, d.scene_.size_);

@@ -2,21 +2,25 @@
 // space are carried back into the document: elements by their sources, centroids and paths
 // through PathFrame::to_plane.
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
 
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
-
-#include "parallel.h"
+#include "vecsym/gaps.h"
 #include "vecsym/pipeline.h"
 #include "vecsym/smooth_path.h"
+
+#include <2geom/transforms.h>
 
 namespace vecsym {
 namespace {
 
 using SourceKey = std::set<std::pair<std::size_t, int>>;
+
+/// A drawn curve within this many element sizes of every centroid is the curve an arrangement
+/// follows (drawn_path()).
+constexpr double kOnCurve = 0.5;
 
 SourceKey key_of(const Element& e) {
   SourceKey k;
@@ -35,6 +39,17 @@ Geom::OptRect source_bounds(const Scene& scene, const SourceKey& key) {
   return box;
 }
 
+/// Were all the curves of `key` carried into straightened space rigidly (unwarp_scene)? Stretches
+/// of longer curves are bent by the straightening; elements made of them are not the document's.
+bool carried_rigidly(const Scene& scene, const SourceKey& key, double rigid_extent) {
+  for (const SceneCurve& c : scene.curves_) {
+    if (!key.count({c.node_, c.subpath_})) continue;
+    const Geom::OptRect b = c.path_.boundsFast();
+    if (!b || std::max(b->width(), b->height()) > rigid_extent) return false;
+  }
+  return true;
+}
+
 /// The path of a straightened arrangement, carried back: points along it mapped to the plane.
 Geom::Path map_path_back(const Geom::Path& flat, const PathFrame& frame, double step) {
   std::vector<Point> pts;
@@ -46,94 +61,46 @@ Geom::Path map_path_back(const Geom::Path& flat, const PathFrame& frame, double 
   return catmull_rom_path(pts, flat.closed());
 }
 
-double tangent_angle_deg(const PathFrame& frame, double s) {
-  Point t = frame.tangent(s);
-  return std::atan2(t.y(), t.x()) / kDegree;
+/// The rigid move that carried an element centred at `flat` (straightened space) out of the
+/// document (unwarp_scene): its centroid to (s, d), turned by minus the tangent angle at s.
+Affine carried_by(const PathFrame& frame, Point flat) {
+  const Point t = frame.tangent(flat.x());
+  return Geom::Translate(-frame.to_plane(flat)) * Geom::Rotate(Point(t.x(), -t.y())) * Geom::Translate(flat);
 }
 
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
-using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
-using BBox = bg::model::box<BPoint>;
-
-/// The bounds of the scene's curves in an rtree, so that each path looks only at the curves
-/// near it instead of carrying every curve of the scene into its frame.
-class CurveBoxes {
- public:
-  explicit CurveBoxes(const Scene& scene) {
-    std::vector<std::pair<BBox, std::size_t>> boxes;
-    for (std::size_t c = 0; c < scene.curves_.size(); ++c)
-      if (const Geom::OptRect b = scene.curves_[c].path_.boundsFast())
-        boxes.emplace_back(BBox(BPoint(b->left(), b->top()), BPoint(b->right(), b->bottom())), c);
-    tree_ = decltype(tree_)(boxes.begin(), boxes.end());
-  }
-  /// Curves whose bounds come within `distance` of `box`, in scene order. (A curve without
-  /// bounds has no points, so it never reaches a band.)
-  std::vector<std::size_t> near(const Geom::Rect& box, double distance) const {
-    std::vector<std::pair<BBox, std::size_t>> hits;
-    tree_.query(bgi::intersects(BBox(BPoint(box.left() - distance, box.top() - distance),
-                                     BPoint(box.right() + distance, box.bottom() + distance))),
-                std::back_inserter(hits));
-    std::vector<std::size_t> out;
-    out.reserve(hits.size());
-    for (const auto& h : hits) out.push_back(h.second);
-    std::sort(out.begin(), out.end());
-    return out;
-  }
-
- private:
-  bgi::rtree<std::pair<BBox, std::size_t>, bgi::rstar<16>> tree_;
-};
-
-/// What detection finds in the straightened band around one arrangement's path.
-struct Straightened {
-  bool expired_ = false;  ///< not looked at: the time limit had passed (pipeline.h)
-  double step_ = 0.0;
-  std::optional<PathFrame> frame_;  ///< empty: nothing to look at around this path
-  Elements elements_;
-  std::vector<Arrangement> found_;
-};
-
-/// Detection in the straightened band around `base`'s path. Reads `d` only, so that the paths
-/// can be straightened in parallel before their findings are merged in order.
-Straightened straighten(const Detection& d, const CurveBoxes& boxes, const Arrangement& base,
-                        const DetectOptions& options, int threads) {
-  const Scene& scene = d.scene_;
-  Straightened out;
-  double size = 0;
-  for (std::size_t e : base.elements_) size += element_size(d.elements_.elements_[e]);
-  size /= static_cast<double>(base.elements_.size());
-  const double band = options.unwarp_.band_ * size;
-  const double step = std::max(d.samples_.spacing_ * options.unwarp_.resolution_, 1e-9 * scene.size_);
-  const PathFrame frame(base.path_, step);
-  out.step_ = step;
-
-  // The band without the arrangement's own curves: they would only be found again. Only
-  // curves near the path can reach the band (a point of it lies within √2·band of the path);
-  // the stages read the curves and the scene size, not the nodes.
-  SourceKey own;
-  for (std::size_t e : base.elements_) {
-    const Element& el = d.elements_.elements_[e];
-    if (el.whole_subpaths_) for (const auto& k : key_of(el)) own.insert(k);
-  }
-  Scene source;
-  source.size_ = scene.size_;
-  source.viewbox_ = scene.viewbox_;
-  if (const Geom::OptRect reach = base.path_.boundsFast())
-    for (std::size_t c : boxes.near(*reach, 1.5 * band)) {
-      const SceneCurve& curve = scene.curves_[c];
-      if (!own.count({curve.node_, curve.subpath_})) source.curves_.push_back(curve);
+/// A drawn curve that the arrangement follows, e.g. the stem under its leaves: at least as long
+/// as most of the arrangement path and within `reach` of every centroid, the nearest such curve
+/// (rms distance) when there are several. The path through the centroids only approximates the
+/// curve the elements were placed along: it cuts corners, and where centroids sit ahead of their
+/// place along the tangent its normals tilt by that offset times the curvature, which shifts a
+/// row one or two element sizes away by tens of percent of its spacing. When the art draws the
+/// curve, §4.8 straightens along it.
+std::optional<Geom::Path> drawn_path(const Scene& scene, const std::vector<Point>& centroids, double path_length,
+                                     double reach, double step) {
+  std::optional<Geom::Path> best;
+  double best_rms = INFINITY;
+  for (const SceneCurve& c : scene.curves_) {
+    Geom::OptRect box = c.path_.boundsFast();
+    if (!box) continue;
+    box->expandBy(reach);
+    if (!std::all_of(centroids.begin(), centroids.end(), [&](Point p) { return box->contains(p); })) continue;
+    const PathFrame frame(c.path_, step);
+    if (frame.length() < 0.8 * path_length) continue;
+    double sum = 0, worst = 0;
+    for (Point p : centroids) {
+      const Point q = frame.to_straight(p);
+      const bool beyond = q.x() < 0 || q.x() > frame.length();
+      const double d = beyond ? INFINITY : std::abs(q.y());
+      worst = std::max(worst, d);
+      sum += d * d;
     }
-  Scene flat = unwarp_scene(source, frame, band, step);
-  if (flat.curves_.empty()) return out;
-
-  const Samples samples = sample(flat, options.sample_);
-  const std::vector<Match> matches = match(samples, options.match_, threads);
-  const std::vector<Symmetry> symmetries = detect_symmetries(flat, samples, matches, options.symmetry_, threads);
-  out.elements_ = find_elements(flat, samples, matches, symmetries, options.element_);
-  out.found_ = find_arrangements(out.elements_, options.arrangement_, scene.size_);
-  out.frame_.emplace(frame);
-  return out;
+    const double rms = std::sqrt(sum / double(centroids.size()));
+    if (worst <= reach && rms < best_rms) {
+      best_rms = rms;
+      best = c.path_;
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -146,39 +113,53 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
   std::map<SourceKey, std::size_t> known;
   for (std::size_t i = 0; i < d.elements_.elements_.size(); ++i) known.emplace(key_of(d.elements_.elements_[i]), i);
 
-  // The paths in parallel (each stage inside on one thread, unless there are fewer paths than
-  // threads), then their findings merged in path order as if found one after the other.
-  const int threads = effective_threads(options.threads_);
-  const int inner = primary < std::size_t(threads) ? threads : 1;
-  const CurveBoxes boxes(scene);
-  std::vector<Straightened> runs(primary);
-  parallel_for(primary, threads, [&](std::size_t ai) {
-    if (deadline.expired()) {  // tasks start in path order: the later paths are skipped too
-      runs[ai].expired_ = true;
-      return;
-    }
-    const Arrangement& base = d.arrangements_[ai];
-    if (base.path_.empty() || base.elements_.size() < 2) return;
-    runs[ai] = straighten(d, boxes, base, options, inner);
-  });
-
   for (std::size_t ai = 0; ai < primary; ++ai) {
-    if (runs[ai].expired_) {
+    if (deadline.expired()) {
       d.stopped_at_ = "unwarp";
       break;
     }
-    if (!runs[ai].frame_) continue;
-    const PathFrame& frame = *runs[ai].frame_;
-    const double step = runs[ai].step_;
-    const Elements& elements = runs[ai].elements_;
-    std::vector<Arrangement>& found = runs[ai].found_;
+    const Arrangement base = d.arrangements_[ai];  // copy: d.arrangements_ grows below
+    if (base.path_.empty() || base.elements_.size() < 2) continue;
+    double size = 0;
+    for (std::size_t e : base.elements_) size += element_size(d.elements_.elements_[e]);
+    size /= static_cast<double>(base.elements_.size());
+    const double band = options.unwarp_.band_ * size;
+    const double step = std::max(d.samples_.spacing_ * options.unwarp_.resolution_, 1e-9 * scene.size_);
+    // The band without the arrangement's own curves: they would only be found again.
+    Scene source = scene;
+    SourceKey own;
+    std::vector<Point> centroids;
+    for (std::size_t e : base.elements_) {
+      const Element& el = d.elements_.elements_[e];
+      centroids.push_back(el.centroid_);
+      if (el.whole_subpaths_) for (const auto& k : key_of(el)) own.insert(k);
+    }
+    source.curves_.erase(std::remove_if(source.curves_.begin(), source.curves_.end(),
+                                        [&](const SceneCurve& c) { return own.count({c.node_, c.subpath_}) > 0; }),
+                         source.curves_.end());
+    const PathFrame centroid_frame(base.path_, step);
+    const std::optional<Geom::Path> drawn = drawn_path(source, centroids, centroid_frame.length(), kOnCurve * size, step);
+    const PathFrame frame = drawn ? PathFrame(*drawn, step) : centroid_frame;
+    Scene flat = unwarp_scene(source, frame, band, step, options.unwarp_.rigid_ * size);
+    if (flat.curves_.empty()) continue;
+
+    const Samples samples = sample(flat, options.sample_);
+    const std::vector<Match> matches = match(samples, options.match_);
+    const std::vector<Symmetry> symmetries = detect_symmetries(flat, samples, matches, options.symmetry_);
+    const Elements elements = find_elements_across_gaps(flat, samples, matches, symmetries, options);
+    std::vector<Arrangement> found = find_arrangements(elements, options.arrangement_, scene.size_);
 
     std::map<std::size_t, std::size_t> class_map;  // straightened class -> document class
+    std::map<std::size_t, Affine> prototype_flat;    // document class -> M_first · F(first)⁻¹
     for (Arrangement& f : found) {
       if (f.unwarped_) continue;
       // Carry the elements back.
       std::vector<std::size_t> doc_elements;
       bool all_known = true;
+      const bool bent = std::any_of(f.elements_.begin(), f.elements_.end(), [&](std::size_t fe) {
+        return !carried_rigidly(scene, key_of(elements.elements_[fe]), options.unwarp_.rigid_ * size);
+      });
+      if (bent) continue;
       for (std::size_t fe : f.elements_) {
         const Element& ue = elements.elements_[fe];
         SourceKey key = key_of(ue);
@@ -199,9 +180,18 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
           box = r;
         }
         e.bbox_ = *box;
-        e.frame_.angle_deg_ = ue.frame_.angle_deg_ + tangent_angle_deg(frame, ue.centroid_.x());
+        // Frames relative to the document class's prototype, the first element carried back:
+        // doc(e) = doc(first) · M_first · F(first)⁻¹ · F(e) · M_e⁻¹, M the moves into flat space.
+        const Affine carried = carried_by(frame, ue.centroid_);
         auto [cls, inserted] = class_map.emplace(ue.class_, d.elements_.classes_.size());
-        if (inserted) d.elements_.classes_.push_back({{}, d.elements_.elements_.size()});
+        if (inserted) {
+          ElementClass added;
+          added.prototype_ = d.elements_.elements_.size();
+          d.elements_.classes_.push_back(added);
+          prototype_flat[cls->second] = carried * ue.from_prototype_.inverse();
+        }
+        e.from_prototype_ = prototype_flat[cls->second] * ue.from_prototype_ * carried.inverse();
+        e.frame_ = frame_from_affine(e.from_prototype_);
         e.class_ = cls->second;
         d.elements_.classes_[e.class_].elements_.push_back(d.elements_.elements_.size());
         known.emplace(key, d.elements_.elements_.size());
