@@ -5,6 +5,8 @@
 
 #include <chrono>
 
+#include "parallel.h"
+
 namespace vecsym {
 namespace {
 
@@ -46,16 +48,17 @@ Detection detect(const Document& document, const DetectOptions& options) {
     clock.finish();
     return d;
   }
+  const int threads = effective_threads(options.threads_);
   if (go_on("sample")) {
     d.samples_ = sample(d.scene_, options.sample_);
     clock.lap("sample");
   }
   if (go_on("match")) {
-    d.matches_ = match(d.samples_, options.match_);
+    d.matches_ = match(d.samples_, options.match_, threads);
     clock.lap("match");
   }
   if (go_on("symmetry")) {
-    d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, options.symmetry_);
+    d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, options.symmetry_, threads);
     clock.lap("symmetry");
   }
   if (options.arrangements_ && go_on("elements")) {

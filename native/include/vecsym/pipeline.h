@@ -28,6 +28,9 @@ struct DetectOptions {
   bool symmetries_ = true;     ///< report symmetries
   bool arrangements_ = true;   ///< find elements and arrangements
   bool unwarping_ = true;      ///< §4.8: detect again in the straightened space around each path
+  /// Worker threads for independent work (matching sources, transformation spaces, un-warped
+  /// paths); 0 (default): the hardware concurrency, at most 2. Results do not depend on it.
+  int threads_ = 0;
   /// Wall-clock limit of one detection in seconds (default 30; 0: none). When it passes, detection
   /// stops after the step it is in, keeps what it found and records where it stopped
   /// (Detection::stopped_at_). Generous, so that normal drawings never reach it (issue 8).
