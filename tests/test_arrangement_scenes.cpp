@@ -9,7 +9,8 @@
 #include <functional>
 #include <map>
 
-#include "support/scenes.h"
+#include "support/scene_table.h"
+#include "support/scenes_offset.h"
 
 using namespace vecsym;
 using namespace vecsym::testing;
@@ -18,22 +19,13 @@ namespace {
 
 constexpr int kScenes = 10;  // per category
 
-const std::vector<Encoding> kEncodings = {Encoding::kPaths, Encoding::kSubpaths, Encoding::kUse,
-                                          Encoding::kNestedGroups, Encoding::kTransformAttr};
-
 /// Motifs that no rotation maps onto their mirror image (mirrored pairs must be told apart).
 std::string pick_motif(Rng& rng) {
   const std::vector<std::string> names = {"leaf", "hook", "drop", "paisley"};
   return names[std::size_t(rng.integer(0, int(names.size()) - 1))];
 }
 
-/// Scene content common to every category: 0.3% control-point jitter, two distractors.
-void finish(GeneratedScene& g, Rng& rng) {
-  g.distractor(rng, Point(rng.uniform(80, 200), rng.uniform(80, 200)), 70);
-  g.distractor(rng, Point(rng.uniform(800, 920), rng.uniform(800, 920)), 70);
-}
-
-using Maker = std::function<void(GeneratedScene&, Rng&, Encoding)>;
+using Maker = SceneMaker;
 
 void place_row(GeneratedScene& g, Rng& rng, Encoding enc, const std::string& category) {
   const double angle = rng.uniform(-kPi, kPi);
@@ -138,28 +130,6 @@ const std::map<std::string, Maker>& makers() {
   return m;
 }
 
-/// What a failing scene looked like (set VECSYM_DUMP=1).
-void dump(const std::string& category, int seed, const GeneratedScene& g, const Detection& d) {
-  std::printf("-- %s %d: %zu elements in %zu classes\n", category.c_str(), seed, d.elements_.elements_.size(),
-              d.elements_.classes_.size());
-  for (const TruthArrangement& t : g.arrangements_) {
-    std::printf("  truth:");
-    for (int e : t.elements_)
-      std::printf(" (%.0f,%.0f)", g.elements_[std::size_t(e)].centroid_.x(), g.elements_[std::size_t(e)].centroid_.y());
-    std::printf("\n");
-  }
-  for (std::size_t k = 0; k < d.elements_.elements_.size(); ++k) {
-    const Element& e = d.elements_.elements_[k];
-    std::printf("  e%zu c%zu (%.0f,%.0f) len %.1f scale %.3f mirrored %d\n", k, e.class_, e.centroid_.x(),
-                e.centroid_.y(), e.length_, e.frame_.scale_, int(e.frame_.mirrored_));
-  }
-  for (const Arrangement& a : d.arrangements_) {
-    std::printf("  %s %s mirrored %d rule %s:", a.id_.c_str(), to_string(a.kind_), int(a.mirrored_), to_string(a.rule_));
-    for (std::size_t e : a.elements_) std::printf(" e%zu", e);
-    std::printf("\n");
-  }
-}
-
 }  // namespace
 
 TEST_CASE("arrangements end to end on generated scenes") {
@@ -172,16 +142,11 @@ TEST_CASE("arrangements end to end on generated scenes") {
   double worst = 0.0;
   for (const auto& [category, make] : makers()) {
     for (int s = 0; s < kScenes; ++s) {
-      Rng rng(std::uint64_t(1000 + s) * 31 + std::hash<std::string>{}(category) % 1000);
-      GeneratedScene g;
-      g.jitter_ = 0.003;
-      g.jitter_seed_ = std::uint64_t(s + 1);
-      make(g, rng, kEncodings[std::size_t(s) % kEncodings.size()]);
-      finish(g, rng);
+      const GeneratedScene g = category_scene(category, make, s);
       const Detection d = run_detect(g.svg());
       const ArrangementScore score = score_arrangements(g, d);
       if (std::getenv("VECSYM_DUMP") && (score.recovered_ < score.truth_ || score.false_ > 0))
-        dump(category, s, g, d);
+        dump_scene(category, s, g, d);
       Tally& t = tally[category];
       ++t.scenes;
       t.truth += score.truth_;
@@ -218,17 +183,30 @@ TEST_CASE("arrangements end to end: scaled elements", "[!mayfail][evaluation]") 
     if (category.rfind("scaled-", 0) != 0) continue;
     int truth = 0, recovered = 0;
     for (int s = 0; s < kScenes; ++s) {
-      Rng rng(std::uint64_t(1000 + s) * 31 + std::hash<std::string>{}(category) % 1000);
-      GeneratedScene g;
-      g.jitter_ = 0.003;
-      g.jitter_seed_ = std::uint64_t(s + 1);
-      make(g, rng, kEncodings[std::size_t(s) % kEncodings.size()]);
-      finish(g, rng);
+      const GeneratedScene g = category_scene(category, make, s);
       const ArrangementScore score = score_arrangements(g, run_detect(g.svg()));
       truth += score.truth_;
       recovered += score.recovered_;
     }
     INFO(category << ": " << recovered << "/" << truth);
     CHECK(recovered >= 0.9 * truth);
+  }
+}
+
+// Issue 5's comparison: every category above and every issue-5 category, with the issue-5
+// capabilities on (the defaults) and off (issue5_off). A row is a name, a scene factory and the
+// options it runs with (SceneCategory); more categories are more rows. The categories above must
+// not get worse with the capabilities on.
+TEST_CASE("issue 5 capabilities on and off, per category", "[evaluation]") {
+  std::vector<SceneCategory> rows;
+  for (const auto& [name, make] : makers()) rows.push_back({name, make});
+  const std::size_t earlier = rows.size();
+  for (const SceneCategory& c : offset_categories()) rows.push_back(c);
+  const std::vector<ComparisonRow> table = compare(rows, kScenes);
+  std::printf("issue 5 capabilities on / off (%d scenes per category)\n%s", kScenes, comparison_table(table).c_str());
+  for (std::size_t k = 0; k < earlier; ++k) {
+    INFO(table[k].name_);
+    CHECK(table[k].on_.recovered_ >= table[k].off_.recovered_);
+    CHECK(table[k].on_.false_ <= table[k].off_.false_);
   }
 }

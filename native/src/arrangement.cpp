@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "arrangement_detail.h"
+#include "arrangement_limits.h"
 
 namespace vecsym {
 
@@ -100,6 +100,12 @@ bool pairs_straddle_path(const std::vector<Item>& phantoms, const Chain& chain, 
   return sum / double(n) < 0.5;  // mean |cos| below cos 60°
 }
 
+std::size_t longest(const std::vector<Chain>& chains) {
+  std::size_t n = 0;
+  for (const Chain& c : chains) n = std::max(n, c.items_.size());
+  return n;
+}
+
 }  // namespace
 
 double element_size(const Elements& elements, std::size_t e) {
@@ -182,23 +188,52 @@ std::vector<Arrangement> find_arrangements(const Elements& elements, const Arran
   using namespace arrangement_detail;
   std::vector<Arrangement> found;
   std::vector<bool> consumed(elements.elements_.size(), false);
-  auto take = [&](const std::vector<Item>& items, const Chain& chain) {
+  auto take = [&](const std::vector<Item>& items, const Chain& chain, bool glide = false) {
     std::vector<Item> units;
     for (std::uint32_t i : chain.items_) units.push_back(items[i]);
     for (const Item& u : units)
-      for (std::size_t e : u.elements_) consumed[e] = true;
-    found.push_back(build_arrangement(units, chain.closed_, elements, options));
+      for (std::size_t e : u.elements_) {
+        consumed[e] = true;
+        for (std::size_t m : elements.elements_[e].members_) consumed[m] = true;  // a group's parts
+      }
+    found.push_back(glide ? build_glide_arrangement(units, chain.closed_, elements, options)
+                          : build_arrangement(units, chain.closed_, elements, options));
   };
-  for (const ElementClass& element_class : elements.classes_) {
+  // Groups (add_groups) before the classes of their parts: the group is the element (Fig. 13).
+  std::vector<std::size_t> class_order(elements.classes_.size());
+  std::iota(class_order.begin(), class_order.end(), 0);
+  auto is_group = [&](std::size_t c) { return !elements.elements_[elements.classes_[c].prototype_].members_.empty(); };
+  std::stable_partition(class_order.begin(), class_order.end(), is_group);
+  for (std::size_t c : class_order) {
+    const ElementClass& element_class = elements.classes_[c];
+    if (is_group(c) && !options.hierarchy_) continue;
     if (options.mirrored_) {
       const auto phantoms = mirrored_phantoms(elements, element_class, options, options.neighbours_);
       for (const Chain& chain : find_chains(phantoms, options))
         if (pairs_straddle_path(phantoms, chain, elements)) take(phantoms, chain);
     }
+    if (options.glide_) {
+      const auto phantoms = glide_phantoms(elements, element_class, consumed, options);
+      for (const Chain& chain : find_chains(phantoms, options))
+        if (glide_chain(phantoms, chain, elements)) take(phantoms, chain, true);
+    }
     std::vector<Item> singles;
     for (std::size_t e : element_class.elements_)
       if (!consumed[e]) singles.push_back(element_item(elements, e));
-    for (const Chain& chain : find_chains(singles, options)) take(singles, chain);
+    std::vector<Chain> chains = find_chains(singles, options);
+    // §6: the same elements at their points on an offset path, when that gives a longer chain.
+    if (options.offset_paths_) {
+      if (const auto offset = path_offset(elements, element_class, options)) {
+        std::vector<Item> shifted;
+        for (const Item& item : singles) shifted.push_back(offset_item(elements, element_class, item.elements_[0], *offset));
+        std::vector<Chain> shifted_chains = find_chains(shifted, options);
+        if (longest(shifted_chains) > longest(chains)) {
+          singles = std::move(shifted);
+          chains = std::move(shifted_chains);
+        }
+      }
+    }
+    for (const Chain& chain : chains) take(singles, chain);
   }
   for (std::size_t k = 0; k < found.size(); ++k) found[k].id_ = "a" + std::to_string(k + 1);
   const std::size_t next_id = found.size();

@@ -45,6 +45,8 @@ Detection detect(const Document& document, const DetectOptions& options) {
   clock.lap("symmetry");
   if (options.arrangements_) {
     d.elements_ = find_elements(d.scene_, d.samples_, d.matches_, d.symmetries_, options.element_);
+    if (options.arrangement_.glide_) join_mirrored_classes(d.samples_, d.elements_);
+    if (options.arrangement_.hierarchy_) add_groups(d.elements_, options.arrangement_);
     clock.lap("elements");
     d.arrangements_ = find_arrangements(d.elements_, options.arrangement_, d.scene_.size_);
     clock.lap("arrangements");

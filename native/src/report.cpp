@@ -90,7 +90,7 @@ json symmetry_json(const Scene& scene, const Symmetry& s, std::size_t index) {
 }
 
 json element_json(const Scene& scene, const Element& e, std::size_t index) {
-  return {{"id", element_id(index)},
+  json j = {{"id", element_id(index)},
           {"class", class_id(e.class_)},
           {"centroid", point(e.centroid_)},
           {"length", clean(e.length_)},
@@ -100,6 +100,8 @@ json element_json(const Scene& scene, const Element& e, std::size_t index) {
                      {"scale", clean(e.frame_.scale_ > 0 ? e.frame_.scale_ : 1.0)},
                      {"mirrored", e.frame_.mirrored_}}},
           {"sources", sources(scene, e.sources_)}};
+  if (!e.members_.empty()) j["members"] = id_list(e.members_, element_id);  // a group (Fig. 13)
+  return j;
 }
 
 json arrangement_json(const Arrangement& a) {
@@ -117,7 +119,8 @@ json arrangement_json(const Arrangement& a) {
           {"pairs", pairs},
           {"path", a.path_.empty() ? std::string() : Geom::write_svg_path(Geom::PathVector(a.path_), 8)},
           {"unwarped", a.unwarped_},
-          {"merged_from", merged}};
+          {"merged_from", merged},
+          {"glide", a.glide_}};
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "vecsym/elements.h"
 #include "vecsym/geometry.h"
+#include "vecsym/sampling.h"
 
 namespace vecsym {
 
@@ -32,6 +33,9 @@ struct Arrangement {
   std::vector<double> positions_;           ///< arc length along path_ of each entry of elements_
   bool unwarped_ = false;                   ///< found after un-warping (§4.8)
   std::vector<std::string> merged_from_;    ///< ids of arrangements merged into this one (§4.7)
+  /// Past §4.5 (its future work): mirrored elements alternating sides along the path, found
+  /// through glide phantoms; path_ is the glide axis between the two sides.
+  bool glide_ = false;
 };
 
 struct ArrangementOptions {
@@ -64,11 +68,39 @@ struct ArrangementOptions {
   double merge_tolerance_ = 0.1;
   bool mirrored_ = true;      ///< §4.5 phantoms
   bool scaling_ = true;       ///< §4.6
+  /// §6 "T shapes": find arrangements whose centroids lie off the path they follow, on the path
+  /// at a fixed offset from the centroids in each element's frame (default on).
+  bool offset_paths_ = true;
+  /// Smallest estimated offset that is used, as a fraction of the element's bounding-box
+  /// diagonal (default 0.5): below it the centroids themselves follow the path closely enough.
+  double min_path_offset_ = 0.5;
+  /// §4.5 future work: glide reflections, mirrored elements alternating sides along a path, found
+  /// through a phantom at the midpoint of each consecutive pair (default on).
+  bool glide_ = true;
+  /// §4.5 future work, Fig. 13: groups of elements of different classes repeated at one relative
+  /// pose become group elements, and their arrangement is reported once (default on).
+  bool hierarchy_ = true;
+  /// A group's members are each other's nearest partners by this margin: the partner is nearer
+  /// than this fraction of the next candidate (default 0.6).
+  double group_margin_ = 0.6;
 };
 
 /// Arrangements of elements along paths (paper §4.4–4.7). Every tolerance is relative to the
 /// spacing or size it applies to, so `scene_size` does not change the result (it is taken for
 /// the uniform stage signature).
+/// §4.5 future work (Fig. 13): pairs of elements of two different classes that repeat at one
+/// relative pose (offset and turn in the first member's frame) are appended to `elements` as group
+/// elements (Element::members_ lists the parts) of a new class, one class per repeated pose.
+/// find_arrangements() then finds the arrangement of the groups before that of their parts.
+void add_groups(Elements& elements, const ArrangementOptions& options = {});
+
+/// §4.5 future work (glide reflection): two classes whose prototypes are mirror images of each
+/// other (an orientation-reversing similarity carries one onto the other within `tolerance`,
+/// a fraction of the prototype's bounding-box diagonal) become one class with mirrored frames.
+/// Matching pairs pure reflections only, so elements related by a glide reflection alone are
+/// found as two classes.
+void join_mirrored_classes(const Samples& samples, Elements& elements, double tolerance = 0.03);
+
 std::vector<Arrangement> find_arrangements(const Elements& elements,
                                            const ArrangementOptions& options = {},
                                            double scene_size = 1.0);

@@ -1,0 +1,99 @@
+// The table of generated scene categories (see scene_table.h).
+#include "support/scene_table.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+
+namespace vecsym::testing {
+
+const std::vector<Encoding>& scene_encodings() {
+  static const std::vector<Encoding> kEncodings = {Encoding::kPaths, Encoding::kSubpaths, Encoding::kUse,
+                                                   Encoding::kNestedGroups, Encoding::kTransformAttr};
+  return kEncodings;
+}
+
+GeneratedScene category_scene(const std::string& name, const SceneMaker& make, int k) {
+  Rng rng(std::uint64_t(1000 + k) * 31 + std::hash<std::string>{}(name) % 1000);
+  GeneratedScene g;
+  g.jitter_ = 0.003;
+  g.jitter_seed_ = std::uint64_t(k + 1);
+  make(g, rng, scene_encodings()[std::size_t(k) % scene_encodings().size()]);
+  g.distractor(rng, Point(rng.uniform(80, 200), rng.uniform(80, 200)), 70);
+  g.distractor(rng, Point(rng.uniform(800, 920), rng.uniform(800, 920)), 70);
+  return g;
+}
+
+void dump_scene(const std::string& category, int k, const GeneratedScene& g, const Detection& d) {
+  std::printf("-- %s %d: %zu elements in %zu classes\n", category.c_str(), k, d.elements_.elements_.size(),
+              d.elements_.classes_.size());
+  for (const TruthArrangement& t : g.arrangements_) {
+    std::printf("  truth:");
+    for (int e : t.elements_)
+      std::printf(" (%.0f,%.0f)", g.elements_[std::size_t(e)].centroid_.x(), g.elements_[std::size_t(e)].centroid_.y());
+    std::printf("\n");
+  }
+  for (std::size_t i = 0; i < d.elements_.elements_.size(); ++i) {
+    const Element& e = d.elements_.elements_[i];
+    std::printf("  e%zu c%zu (%.0f,%.0f) len %.1f angle %.1f scale %.3f mirrored %d members %zu\n", i, e.class_,
+                e.centroid_.x(), e.centroid_.y(), e.length_, e.frame_.angle_deg_, e.frame_.scale_,
+                int(e.frame_.mirrored_), e.members_.size());
+  }
+  for (const Arrangement& a : d.arrangements_) {
+    std::printf("  %s %s mirrored %d glide %d rule %s:", a.id_.c_str(), to_string(a.kind_), int(a.mirrored_),
+                int(a.glide_), to_string(a.rule_));
+    for (std::size_t e : a.elements_) std::printf(" e%zu", e);
+    std::printf("\n");
+  }
+}
+
+void CategoryTally::add(const ArrangementScore& s) {
+  ++scenes_;
+  truth_ += s.truth_;
+  recovered_ += s.recovered_;
+  false_ += s.false_;
+  worst_ = std::max(worst_, s.worst_centroid_error_);
+}
+
+CategoryTally run_category(const SceneCategory& category, int scenes, const OptionsTweak& extra) {
+  DetectOptions options;
+  if (category.options_) category.options_(options);
+  if (extra) extra(options);
+  CategoryTally tally;
+  for (int k = 0; k < scenes; ++k) {
+    const GeneratedScene g = category_scene(category.name_, category.make_, k);
+    const Detection d = run_detect(g.svg(), options);
+    const ArrangementScore score = score_arrangements(g, d);
+    if (std::getenv("VECSYM_DUMP") && (score.recovered_ < score.truth_ || score.false_ > 0))
+      dump_scene(category.name_, k, g, d);
+    tally.add(score);
+  }
+  return tally;
+}
+
+void issue5_off(DetectOptions& options) {
+  options.arrangement_.offset_paths_ = false;
+  options.arrangement_.glide_ = false;
+  options.arrangement_.hierarchy_ = false;
+}
+
+std::vector<ComparisonRow> compare(const std::vector<SceneCategory>& categories, int scenes,
+                                   const OptionsTweak& off) {
+  std::vector<ComparisonRow> rows;
+  for (const SceneCategory& c : categories) rows.push_back({c.name_, run_category(c, scenes), run_category(c, scenes, off)});
+  return rows;
+}
+
+std::string comparison_table(const std::vector<ComparisonRow>& rows) {
+  std::string out = "category              truth  recall on  false on  recall off  false off\n";
+  char line[160];
+  for (const ComparisonRow& r : rows) {
+    std::snprintf(line, sizeof line, "%-20s %6d %9.1f%% %9d %10.1f%% %10d\n", r.name_.c_str(), r.on_.truth_,
+                  100.0 * r.on_.recall(), r.on_.false_, 100.0 * r.off_.recall(), r.off_.false_);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace vecsym::testing

@@ -1,0 +1,19 @@
+#pragma once
+/// Generated scenes with ground truth for the second half of issue 5, past the paper's limits:
+/// T shapes offset from the path they follow by 1–2 element sizes (§6), mirrored elements that
+/// alternate sides along a path (glide reflection, §4.5 future work) and groups of two different
+/// symbols repeated along a path (hierarchies, Fig. 13; the truth elements are the groups).
+#include <vector>
+
+#include "support/scene_table.h"
+
+namespace vecsym::testing {
+
+/// "offset-curve" (S-curves, sine waves, spirals), "offset-ring", "glide-curve", "glide-ring",
+/// "hierarchy-curve", "hierarchy-ring", each with the switch of its own capability in off_.
+const std::vector<SceneCategory>& offset_categories();
+
+/// The truth element of a group: the length-weighted centroid (Eq. 4) of its members' curves.
+TruthElement group_truth(const Motif& a, const Affine& ta, const Motif& b, const Affine& tb, int group);
+
+}  // namespace vecsym::testing

@@ -1,0 +1,88 @@
+// Glide reflections along paths (paper §4.5 future work; issue 5): phantoms of consecutive
+// mirrored elements, mirror-image classes joined, alternating leaves through the whole pipeline.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include "../native/src/arrangement_limits.h"
+#include "support/scenes_offset.h"
+#include "support/synthetic_elements.h"
+
+using namespace vecsym;
+using namespace vecsym::arrangement_detail;
+
+namespace {
+
+constexpr int kScenes = 10;
+
+/// Leaves alternating sides of the x axis: left ones turned by +40°, right ones their mirror
+/// images; every step of `step` is a glide reflection.
+Elements alternating(int n, double step) {
+  std::vector<test::Pose> poses;
+  for (int k = 0; k < n; ++k)
+    poses.push_back(k % 2 ? test::Pose{Point(step * k, -30.0), -40.0, 1.0, true}
+                          : test::Pose{Point(step * k, 30.0), 40.0, 1.0, false});
+  Elements elements;
+  test::add_class(elements, poses, 30.0);
+  return elements;
+}
+
+const testing::SceneCategory& category(const std::string& name) {
+  for (const auto& c : testing::offset_categories())
+    if (c.name_ == name) return c;
+  FAIL("no category " << name);
+  throw;
+}
+
+}  // namespace
+
+TEST_CASE("glide phantoms sit between consecutive alternating elements, not between mirror pairs") {
+  const Elements elements = alternating(8, 50.0);
+  const auto phantoms = glide_phantoms(elements, elements.classes_[0], std::vector<bool>(8, false), {});
+  REQUIRE(phantoms.size() == 7);
+  for (const Item& p : phantoms) {
+    CHECK(std::abs(p.centroid_.y()) < 1e-6);
+    CHECK(std::max(p.elements_[0], p.elements_[1]) - std::min(p.elements_[0], p.elements_[1]) == 1);
+  }
+  // Mirror pairs across the axis (§4.5) are involutions, not glides.
+  std::vector<test::Pose> poses;
+  for (int k = 0; k < 4; ++k) {
+    poses.push_back({Point(100.0 * k, 30.0), 40.0, 1.0, false});
+    poses.push_back({Point(100.0 * k, -30.0), -40.0, 1.0, true});
+  }
+  Elements pairs;
+  test::add_class(pairs, poses, 30.0);
+  for (const Item& p : glide_phantoms(pairs, pairs.classes_[0], std::vector<bool>(8, false), {}))
+    CHECK(p.elements_[0] / 2 != p.elements_[1] / 2);
+}
+
+TEST_CASE("alternating mirrored elements are one glide arrangement, in order") {
+  const Elements elements = alternating(9, 50.0);
+  ArrangementOptions options;
+  const auto found = find_arrangements(elements, options);
+  REQUIRE(found.size() == 1);
+  CHECK(found[0].glide_);
+  CHECK_FALSE(found[0].mirrored_);
+  REQUIRE(found[0].elements_.size() == 9);
+  const bool forward = found[0].elements_.front() == 0;
+  for (std::size_t k = 0; k < 9; ++k) CHECK(found[0].elements_[k] == (forward ? k : 8 - k));
+  for (std::size_t k = 1; k < 9; ++k) CHECK(found[0].positions_[k] > found[0].positions_[k - 1]);
+  CHECK(found[0].spacing_ == Approx(50.0).epsilon(0.01));
+  options.glide_ = false;
+  for (const Arrangement& a : find_arrangements(elements, options)) CHECK(a.elements_.size() < 8);
+}
+
+TEST_CASE("alternating mirrored leaves along curves and rings (issue 5)") {
+  for (const char* name : {"glide-curve", "glide-ring"}) {
+    const auto& c = category(name);
+    const auto on = testing::run_category(c, kScenes);
+    const auto off = testing::run_category(c, kScenes, c.off_);
+    std::printf("%-12s on: %d/%d recovered, %d false; off: %d/%d\n", name, on.recovered_, on.truth_, on.false_,
+                off.recovered_, off.truth_);
+    INFO(name);
+    CHECK(on.recall() >= 0.85);
+    CHECK(on.false_ * 10 <= on.scenes_);
+    CHECK(off.recall() < 0.5);
+  }
+}
