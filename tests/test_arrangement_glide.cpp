@@ -37,13 +37,14 @@ const testing::SceneCategory& category(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("glide phantoms sit between consecutive alternating elements, not between mirror pairs") {
+TEST_CASE("glide phantoms sit between alternating elements, not between mirror pairs") {
   const Elements elements = alternating(8, 50.0);
   const auto phantoms = glide_phantoms(elements, elements.classes_[0], std::vector<bool>(8, false), {});
-  REQUIRE(phantoms.size() == 7);
+  REQUIRE(phantoms.size() == 4);  // (0, 1), (2, 3), … : evenly spaced, twice the step apart
   for (const Item& p : phantoms) {
     CHECK(std::abs(p.centroid_.y()) < 1e-6);
     CHECK(std::max(p.elements_[0], p.elements_[1]) - std::min(p.elements_[0], p.elements_[1]) == 1);
+    CHECK(std::min(p.elements_[0], p.elements_[1]) % 2 == 0);
   }
   // Mirror pairs across the axis (§4.5) are involutions, not glides.
   std::vector<test::Pose> poses;
@@ -58,16 +59,16 @@ TEST_CASE("glide phantoms sit between consecutive alternating elements, not betw
 }
 
 TEST_CASE("alternating mirrored elements are one glide arrangement, in order") {
-  const Elements elements = alternating(9, 50.0);
+  const Elements elements = alternating(10, 50.0);
   ArrangementOptions options;
   const auto found = find_arrangements(elements, options);
   REQUIRE(found.size() == 1);
   CHECK(found[0].glide_);
   CHECK_FALSE(found[0].mirrored_);
-  REQUIRE(found[0].elements_.size() == 9);
+  REQUIRE(found[0].elements_.size() == 10);
   const bool forward = found[0].elements_.front() == 0;
-  for (std::size_t k = 0; k < 9; ++k) CHECK(found[0].elements_[k] == (forward ? k : 8 - k));
-  for (std::size_t k = 1; k < 9; ++k) CHECK(found[0].positions_[k] > found[0].positions_[k - 1]);
+  for (std::size_t k = 0; k < 10; ++k) CHECK(found[0].elements_[k] == (forward ? k : 9 - k));
+  for (std::size_t k = 1; k < 10; ++k) CHECK(found[0].positions_[k] > found[0].positions_[k - 1]);
   CHECK(found[0].spacing_ == Approx(50.0).epsilon(0.01));
   options.glide_ = false;
   for (const Arrangement& a : find_arrangements(elements, options)) CHECK(a.elements_.size() < 8);

@@ -15,26 +15,30 @@ namespace vecsym {
 namespace arrangement_detail {
 namespace {
 
-/// Orientation-reversed neighbours examined per element.
-constexpr int kGlideNeighbours = 6;
+/// Neighbours examined per element: a glide's partners are an element's nearest neighbours (its
+/// predecessor and successor), not farther elements that happen to be turned by as much.
+constexpr int kGlideNeighbours = 2;
 /// Phantoms per element: its predecessor and its successor along the path.
 constexpr std::size_t kPartners = 2;
 /// Mean |cos| between the pairs' chords and the chain direction (cos 60°): the pairs follow
 /// the path, unlike §4.5's mirror pairs that straddle it.
 constexpr double kChordAlignment = 0.5;
-/// Share of consecutive phantoms of a chain that must share an element.
-constexpr double kSharedShare = 0.8;
 
-/// The map carrying element a onto element b (world coordinates).
-Affine element_map(const Elements& elements, std::size_t a, std::size_t b) {
-  return elements.elements_[a].from_prototype_.inverse() * elements.elements_[b].from_prototype_;
+/// The map carrying element a onto element b (world coordinates). In a symmetric class only
+/// between rotation frames: its mirrored frames are arbitrary (a symmetric motif's mirror image is
+/// itself), so only a turn can flip there.
+std::optional<Affine> element_map(const Elements& elements, const ElementClass& element_class, std::size_t a,
+                                  std::size_t b) {
+  const Affine& fa = elements.elements_[a].from_prototype_;
+  const Affine& fb = elements.elements_[b].from_prototype_;
+  if (element_class.symmetric_ && (fa.det() < 0 || fb.det() < 0)) return std::nullopt;
+  return fa.inverse() * fb;
 }
 
 }  // namespace
 
 std::vector<Item> glide_phantoms(const Elements& elements, const ElementClass& element_class,
                                  const std::vector<bool>& skip, const ArrangementOptions& options) {
-  if (element_class.symmetric_) return {};
   std::vector<std::size_t> members;
   for (std::size_t e : element_class.elements_)
     if (!skip[e]) members.push_back(e);
@@ -49,7 +53,9 @@ std::vector<Item> glide_phantoms(const Elements& elements, const ElementClass& e
     const Element& b = elements.elements_[members[p.b_]];
     if (std::abs(std::log(singles[p.a_].size_ / std::max(singles[p.b_].size_, 1e-300))) > max_size_jump)
       continue;
-    const Affine t = element_map(elements, members[p.a_], members[p.b_]);
+    const auto map = element_map(elements, element_class, members[p.a_], members[p.b_]);
+    if (!map) continue;
+    const Affine& t = *map;
     if (t.det() < 0) {
       // A mirror pair is an involution (§4.5 phantoms); a glide carries C(b) on past C(a).
       if (Geom::distance(b.centroid_ * t, a.centroid_) <= options.distance_tolerance_ * p.distance_) continue;
@@ -63,16 +69,58 @@ std::vector<Item> glide_phantoms(const Elements& elements, const ElementClass& e
     std::stable_sort(n.begin(), n.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     if (n.size() > kPartners) n.resize(kPartners);
   }
-  auto partners = [&](std::uint32_t a, std::uint32_t b) {
-    return std::any_of(near[a].begin(), near[a].end(), [&](const auto& x) { return x.second == b; });
-  };
-  std::vector<Item> phantoms;
+  // Mutual partners: a graph of degree ≤ 2 whose paths and cycles are the alternating sequences.
+  std::vector<std::vector<std::uint32_t>> adjacent(members.size());
   for (std::uint32_t a = 0; a < members.size(); ++a)
-    for (const auto& [d, b] : near[a]) {
-      if (b < a || !partners(b, a)) continue;
-      phantoms.push_back({0.5 * (singles[a].centroid_ + singles[b].centroid_),
-                          0.5 * (singles[a].size_ + singles[b].size_), {members[a], members[b]}});
+    for (const auto& [d, b] : near[a])
+      if (std::any_of(near[b].begin(), near[b].end(), [&](const auto& x) { return x.second == a; }))
+        adjacent[a].push_back(b);
+  std::vector<bool> seen(members.size(), false);
+  auto walk = [&](std::uint32_t start) {
+    std::vector<std::uint32_t> seq{start};
+    seen[start] = true;
+    for (std::uint32_t cur = start;;) {
+      const auto next = std::find_if(adjacent[cur].begin(), adjacent[cur].end(), [&](std::uint32_t x) { return !seen[x]; });
+      if (next == adjacent[cur].end()) break;
+      cur = *next;
+      seen[cur] = true;
+      seq.push_back(cur);
     }
+    return seq;
+  };
+  std::vector<std::vector<std::uint32_t>> sequences;
+  for (std::uint32_t a = 0; a < members.size(); ++a)
+    if (!seen[a] && adjacent[a].size() == 1) sequences.push_back(walk(a));
+  for (std::uint32_t a = 0; a < members.size(); ++a)
+    if (!seen[a] && adjacent[a].size() == 2) sequences.push_back(walk(a));
+  // One phantom per disjoint consecutive pair: the midpoints of (1st, 2nd), (3rd, 4th), … are
+  // evenly spaced also where the path bends (those of (2nd, 3rd) shift the other way); of the two
+  // ways to pair a sequence, the one with the steadier spacing.
+  std::vector<Item> phantoms;
+  for (const auto& seq : sequences) {
+    std::vector<Item> best;
+    double best_spread = std::numeric_limits<double>::infinity();
+    for (std::size_t parity = 0; parity < 2 && parity + 1 < seq.size(); ++parity) {
+      std::vector<Item> pairs;
+      for (std::size_t k = parity; k + 1 < seq.size(); k += 2)
+        pairs.push_back({0.5 * (singles[seq[k]].centroid_ + singles[seq[k + 1]].centroid_),
+                         0.5 * (singles[seq[k]].size_ + singles[seq[k + 1]].size_),
+                         {members[seq[k]], members[seq[k + 1]]}});
+      std::vector<double> steps;
+      for (std::size_t k = 1; k < pairs.size(); ++k) steps.push_back(std::log(Geom::distance(pairs[k - 1].centroid_, pairs[k].centroid_) + 1e-300));
+      double spread = 0.0;
+      if (!steps.empty()) {
+        const double mean = std::accumulate(steps.begin(), steps.end(), 0.0) / double(steps.size());
+        for (double x : steps) spread += (x - mean) * (x - mean);
+        spread /= double(steps.size());
+      }
+      if (pairs.size() > best.size() || (pairs.size() == best.size() && spread < best_spread)) {
+        best = std::move(pairs);
+        best_spread = spread;
+      }
+    }
+    phantoms.insert(phantoms.end(), best.begin(), best.end());
+  }
   return phantoms;
 }
 
@@ -80,54 +128,45 @@ bool glide_chain(const std::vector<Item>& phantoms, const Chain& chain, const El
   const std::size_t n = chain.items_.size();
   if (n < 2) return false;
   double alignment = 0.0;
-  std::size_t shared = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const Item& p = phantoms[chain.items_[k]];
     const Point prev = phantoms[chain.items_[k == 0 ? (chain.closed_ ? n - 1 : 0) : k - 1]].centroid_;
     const Point next = phantoms[chain.items_[k + 1 == n ? (chain.closed_ ? 0 : n - 1) : k + 1]].centroid_;
-    const Point along = next - prev;
-    const double len = Geom::L2(along);
     const Point chord = elements.elements_[p.elements_[1]].centroid_ - elements.elements_[p.elements_[0]].centroid_;
-    const double norm = len * Geom::L2(chord);
-    alignment += norm > 0 ? std::abs(Geom::dot(chord, along)) / norm : 0.0;
-    if (k + 1 < n) {
-      const auto& q = phantoms[chain.items_[k + 1]].elements_;
-      if (std::find_first_of(p.elements_.begin(), p.elements_.end(), q.begin(), q.end()) != p.elements_.end())
-        ++shared;
-    }
+    const double norm = Geom::L2(next - prev) * Geom::L2(chord);
+    alignment += norm > 0 ? std::abs(Geom::dot(chord, next - prev)) / norm : 0.0;
   }
-  return alignment / double(n) > kChordAlignment && double(shared) >= kSharedShare * double(n - 1);
+  return alignment / double(n) > kChordAlignment;
 }
 
 Arrangement build_glide_arrangement(const std::vector<Item>& units, bool closed, const Elements& elements,
                                     const ArrangementOptions& options) {
-  // The path, kind, spacing and scale step are those of the phantoms (one element stands in for each).
+  // The path, kind and scale step are those of the phantoms (one element stands in for each).
   std::vector<Item> stand_ins = units;
   for (Item& u : stand_ins) u.elements_.resize(1);
   Arrangement a = build_arrangement(stand_ins, closed, elements, options);
   const std::vector<double> at = a.positions_;
   double length = 0.0;
   for (std::size_t k = 0; k < a.path_.size_default(); ++k) length += a.path_[k].length(1e-4);
-  // Elements in order: the first phantom's element not shared with the next one comes first.
-  std::vector<std::size_t> order;
-  std::vector<double> position;
-  auto add = [&](std::size_t e, double s) {
-    if (std::find(order.begin(), order.end(), e) != order.end()) return;
-    order.push_back(e);
-    position.push_back(std::clamp(s, 0.0, length));
-  };
+  // Each phantom's two elements in path order: the one nearer the next phantom second.
+  a.elements_.clear();
+  a.positions_.clear();
   const std::size_t n = units.size();
   for (std::size_t k = 0; k < n; ++k) {
     std::vector<std::size_t> m = units[k].elements_;
-    const auto& next = units[k + 1 < n ? k + 1 : (closed ? 0 : k)].elements_;
-    const bool second_shared = std::find(next.begin(), next.end(), m[1]) != next.end();
-    if (!second_shared && std::find(next.begin(), next.end(), m[0]) != next.end()) std::swap(m[0], m[1]);
+    const bool last = k + 1 == n && !closed;
+    const Point toward = last ? units[k - 1].centroid_ : units[(k + 1) % n].centroid_;
+    const double d0 = Geom::distance(elements.elements_[m[0]].centroid_, toward);
+    const double d1 = Geom::distance(elements.elements_[m[1]].centroid_, toward);
+    if (last ? d1 < d0 : d0 < d1) std::swap(m[0], m[1]);  // nearer the next: second; on the last unit, nearer the previous: first
     const double step = k + 1 < n ? at[k + 1] - at[k] : (k > 0 ? at[k] - at[k - 1] : 0.0);
-    add(m[0], at[k] - 0.5 * step);
-    add(m[1], at[k] + 0.5 * step);
+    a.elements_.push_back(m[0]);
+    a.positions_.push_back(std::clamp(at[k] - 0.25 * step, 0.0, length));
+    a.elements_.push_back(m[1]);
+    a.positions_.push_back(std::clamp(at[k] + 0.25 * step, 0.0, length));
   }
-  a.elements_ = std::move(order);
-  a.positions_ = std::move(position);
+  // Spacing between consecutive elements along the path: half the glide's period.
+  a.spacing_ *= 0.5;
   a.pairs_.clear();
   a.mirrored_ = false;
   a.glide_ = true;

@@ -44,6 +44,7 @@ struct Nearest {
 Nearest nearest(const Elements& elements, std::size_t from, const std::vector<std::size_t>& to) {
   Nearest n;
   for (std::size_t e : to) {
+    if (e == from) continue;
     const double d = Geom::distance(elements.elements_[from].centroid_, elements.elements_[e].centroid_);
     if (d < n.first_) {
       n.second_ = n.first_;
@@ -86,11 +87,14 @@ void add_groups(Elements& elements, const ArrangementOptions& options) {
   const std::size_t min_groups = std::size_t(std::max(options.min_elements_, 2));
   std::vector<bool> grouped(elements.elements_.size(), false);
   for (std::size_t ca = 0; ca < classes; ++ca) {
-    for (std::size_t cb = ca + 1; cb < classes; ++cb) {
+    for (std::size_t cb = ca; cb < classes; ++cb) {
       const auto& am = elements.classes_[ca].elements_;
       const auto& bm = elements.classes_[cb].elements_;
-      if (am.size() < min_groups || bm.size() < min_groups) continue;
-      // Candidate groups: mutual nearest partners, clearly nearer than any other.
+      const bool same = ca == cb;
+      if (am.size() < (same ? 2 : 1) * min_groups || bm.size() < min_groups) continue;
+      // Candidate groups: mutual nearest partners, clearly nearer than any other. Inside one
+      // class (two symbols the element stage could not tell apart, or two copies of one at a
+      // fixed pose) both readings are candidates; mirror pairs are §4.5's, not groups.
       std::vector<RelativePose> poses;
       for (std::size_t a : am) {
         if (grouped[a]) continue;
@@ -98,7 +102,17 @@ void add_groups(Elements& elements, const ArrangementOptions& options) {
         if (grouped[nb.index_] || !(nb.first_ < options.group_margin_ * nb.second_)) continue;
         const Nearest na = nearest(elements, nb.index_, am);
         if (na.index_ != a || !(na.first_ < options.group_margin_ * na.second_)) continue;
+        if (!same) {
+          poses.push_back(relative_pose(elements, a, nb.index_));
+          continue;
+        }
+        if (nb.index_ < a) continue;  // each pair once
+        const Affine t = elements.elements_[a].from_prototype_.inverse() * elements.elements_[nb.index_].from_prototype_;
+        if (t.det() < 0 && Geom::distance(elements.elements_[nb.index_].centroid_ * t, elements.elements_[a].centroid_) <=
+                               options.distance_tolerance_ * nb.first_)
+          continue;
         poses.push_back(relative_pose(elements, a, nb.index_));
+        poses.push_back(relative_pose(elements, nb.index_, a));
       }
       if (poses.size() < min_groups) continue;
       const Geom::Rect& box = elements.elements_[elements.classes_[ca].prototype_].bbox_;
@@ -118,12 +132,18 @@ void add_groups(Elements& elements, const ArrangementOptions& options) {
           best_count = c;
         }
       }
-      if (best_count < min_groups) continue;
+      std::vector<RelativePose> chosen;
+      std::vector<bool> taken(elements.elements_.size(), false);
+      for (const RelativePose& p : poses) {
+        if (!agree(poses[best], p) || taken[p.a_] || taken[p.b_]) continue;
+        taken[p.a_] = taken[p.b_] = true;
+        chosen.push_back(p);
+      }
+      if (chosen.size() < min_groups) continue;
       ElementClass group_class;
       const std::size_t class_index = elements.classes_.size();
       Affine lead_inverse;
-      for (const RelativePose& p : poses) {
-        if (!agree(poses[best], p)) continue;
+      for (const RelativePose& p : chosen) {
         Element g = group_element(elements, p.a_, p.b_);
         const Affine& lead = elements.elements_[p.a_].from_prototype_;
         if (group_class.elements_.empty()) {

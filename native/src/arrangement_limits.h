@@ -32,19 +32,21 @@ Item offset_item(const Elements& elements, const ElementClass& element_class, st
 /// Glide reflection (§4.5 future work): consecutive elements of one class that are flipped
 /// against each other, by an orientation-reversing map with a glide along its axis (not a mirror
 /// pair: it is no involution), or by a turn larger than any path turn (max_turn_deg_: a motif
-/// whose mirror image is close to a turned copy gets rotated frames). Each element pairs with
-/// its two nearest flipped neighbours when they pair with it too; a phantom sits at the midpoint
-/// of each pair (on the glide axis), size = mean element size. Phantoms of consecutive pairs
-/// share an element. `skip[e]`: elements already taken. Symmetric classes have none.
+/// whose mirror image is close to a turned copy gets rotated frames) and among each other's two
+/// nearest neighbours. Elements that are each other's flipped partners form alternating sequences; a phantom sits at the
+/// midpoint of every other consecutive pair (on the glide axis), size = mean element size, so
+/// that the phantoms are evenly spaced where the path bends. `skip[e]`: elements already taken.
+/// In a symmetric class only turns between rotation frames count (its mirrored frames are arbitrary).
 std::vector<Item> glide_phantoms(const Elements& elements, const ElementClass& element_class,
                                  const std::vector<bool>& skip, const ArrangementOptions& options);
 
 /// A chain of glide phantoms is a glide arrangement when its pairs follow it (mean |cos| between
-/// a pair's chord and the chain direction above cos 60°) and consecutive phantoms share an element.
+/// a pair's chord and the chain direction above cos 60°), unlike §4.5's pairs across the path.
 bool glide_chain(const std::vector<Item>& phantoms, const Chain& chain, const Elements& elements);
 
-/// The arrangement of a glide chain: path through the phantoms (the glide axis), elements in
-/// order along it, each at the mean position of its phantoms; constant spacing between phantoms.
+/// The arrangement of a glide chain: path through the phantoms (the glide axis), both elements of
+/// each phantom in order along it, a quarter of the phantom step before and after it; spacing the
+/// distance between consecutive elements along the path (half the glide's period).
 Arrangement build_glide_arrangement(const std::vector<Item>& units, bool closed, const Elements& elements,
                                     const ArrangementOptions& options);
 

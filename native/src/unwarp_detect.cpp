@@ -120,6 +120,9 @@ void detect_unwarped(Detection& d, const DetectOptions& options) {
         doc_elements.push_back(d.elements_.elements_.size());
         d.elements_.elements_.push_back(e);
       }
+      // Pieces of one long curve (a drawn stem) carry back to one element: an arrangement holds
+      // each element once.
+      if (std::set<std::size_t>(doc_elements.begin(), doc_elements.end()).size() < doc_elements.size()) continue;
       // Nothing new when an existing arrangement already holds most of these elements.
       if (all_known) {
         bool covered = false;

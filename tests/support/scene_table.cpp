@@ -41,8 +41,8 @@ void dump_scene(const std::string& category, int k, const GeneratedScene& g, con
                 int(e.frame_.mirrored_), e.members_.size());
   }
   for (const Arrangement& a : d.arrangements_) {
-    std::printf("  %s %s mirrored %d glide %d rule %s:", a.id_.c_str(), to_string(a.kind_), int(a.mirrored_),
-                int(a.glide_), to_string(a.rule_));
+    std::printf("  %s %s mirrored %d glide %d unwarped %d rule %s:", a.id_.c_str(), to_string(a.kind_),
+                int(a.mirrored_), int(a.glide_), int(a.unwarped_), to_string(a.rule_));
     for (std::size_t e : a.elements_) std::printf(" e%zu", e);
     std::printf("\n");
   }

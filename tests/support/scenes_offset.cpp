@@ -48,16 +48,15 @@ void place_alternating(GeneratedScene& g, Rng& rng, Encoding enc, const std::str
 /// Groups of two different symbols at one relative pose, repeated along a curve (Fig. 13).
 void place_groups(GeneratedScene& g, Rng& rng, Encoding enc, const std::string& category, const GuideCurve& c,
                   int count, bool closed) {
-  const std::string first = pick_motif(rng);
-  std::string second = pick_motif(rng);
-  while (second == first) second = pick_motif(rng);
-  const Motif a = motif(first), b = motif(second);
+  // Two symbols the element stage tells apart at any scale (as in issue 3's "merged" category).
+  const bool leaf_first = rng.integer(0, 1) == 1;
+  const Motif a = motif(leaf_first ? "leaf" : "drop"), b = motif(leaf_first ? "drop" : "leaf");
   const double step = closed ? c.length() / count : rng.uniform(120, 140);
   const double start = closed ? 0.0 : 0.5 * (c.length() - (count - 1) * step);
   const auto leads = along(c, count, start, step, 40.0, 0.0);
   // The partner in the lead's frame: beside it, a little ahead or behind, turned, smaller.
   const double side = rng.integer(0, 1) ? 1.0 : -1.0;
-  const Affine pose = Geom::Scale(rng.uniform(0.7, 0.85)) * Geom::Rotate(rng.uniform(-kPi, kPi)) *
+  const Affine pose = Geom::Scale(rng.uniform(0.75, 0.9)) * Geom::Rotate(rng.uniform(-kPi, kPi)) *
                       Geom::Translate(rng.uniform(-0.2, 0.2), side * rng.uniform(1.1, 1.3));
   std::vector<Affine> partners;
   for (const Affine& t : leads) partners.push_back(pose * t);

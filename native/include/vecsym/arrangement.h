@@ -88,9 +88,11 @@ struct ArrangementOptions {
 /// Arrangements of elements along paths (paper §4.4–4.7). Every tolerance is relative to the
 /// spacing or size it applies to, so `scene_size` does not change the result (it is taken for
 /// the uniform stage signature).
-/// §4.5 future work (Fig. 13): pairs of elements of two different classes that repeat at one
-/// relative pose (offset and turn in the first member's frame) are appended to `elements` as group
-/// elements (Element::members_ lists the parts) of a new class, one class per repeated pose.
+/// §4.5 future work (Fig. 13): pairs of elements (of two classes, or of one class when the
+/// element stage could not tell two symbols apart; mirror pairs excluded) that are each other's
+/// nearest partners by group_margin_ and repeat at one relative pose (offset and turn in the
+/// first member's frame) are appended to `elements` as group elements (Element::members_ lists
+/// the parts) of a new class, one class per repeated pose.
 /// find_arrangements() then finds the arrangement of the groups before that of their parts.
 void add_groups(Elements& elements, const ArrangementOptions& options = {});
 
