@@ -197,7 +197,7 @@ TEST_CASE("arrangements end to end: scaled elements", "[!mayfail][evaluation]") 
 // capabilities on (the defaults) and off (issue5_off). A row is a name, a scene factory and the
 // options it runs with (SceneCategory); more categories are more rows. The categories above must
 // not get worse with the capabilities on.
-TEST_CASE("issue 5 capabilities on and off, per category", "[evaluation]") {
+TEST_CASE("issue 5 capabilities on and off per category", "[evaluation]") {
   std::vector<SceneCategory> rows;
   for (const auto& [name, make] : makers()) rows.push_back({name, make});
   const std::size_t earlier = rows.size();

@@ -71,9 +71,10 @@ struct ArrangementOptions {
   /// §6 "T shapes": find arrangements whose centroids lie off the path they follow, on the path
   /// at a fixed offset from the centroids in each element's frame (default on).
   bool offset_paths_ = true;
-  /// Smallest estimated offset that is used, as a fraction of the element's bounding-box
-  /// diagonal (default 0.5): below it the centroids themselves follow the path closely enough.
-  double min_path_offset_ = 0.5;
+  /// Smallest estimated offset that is tried, as a fraction of the element's bounding-box
+  /// diagonal (default 0.15): below it the centroids follow the path closely enough. The offset
+  /// chains replace the plain ones only when they are longer.
+  double min_path_offset_ = 0.15;
   /// §4.5 future work: glide reflections, mirrored elements alternating sides along a path, found
   /// through a phantom at the midpoint of each consecutive pair (default on).
   bool glide_ = true;
