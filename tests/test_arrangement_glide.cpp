@@ -87,3 +87,35 @@ TEST_CASE("alternating mirrored leaves along curves and rings (issue 5)") {
     CHECK(off.recall() < 0.5);
   }
 }
+
+TEST_CASE("a motif and its mirror image in two classes become one class with mirrored frames") {
+  // Hooks alternating sides of a straight line: left and right ones are related by glides
+  // only, which matching does not pair, so the element stage finds two classes.
+  testing::GeneratedScene g;
+  const testing::GuideCurve line = testing::line_curve(Point(100, 500), Point(900, 500));
+  const testing::Motif hook = testing::motif("hook");
+  g.place(hook, testing::along(line, 5, 80, 160, 45, 25), testing::Encoding::kPaths, 0);
+  g.place(hook, testing::along(line, 5, 160, 160, 45, 25, 1.0, false, true), testing::Encoding::kPaths, 1);
+  DetectOptions options;
+  options.arrangement_.glide_ = false;
+  options.unwarping_ = false;
+  Detection d = testing::run_detect(g.svg(), options);
+  REQUIRE(d.elements_.elements_.size() == 10);
+  REQUIRE(d.elements_.classes_.size() == 2);
+  join_mirrored_classes(d.samples_, d.elements_);
+  REQUIRE(d.elements_.classes_.size() == 1);
+  int mirrored = 0;
+  for (const Element& e : d.elements_.elements_) {
+    CHECK(e.class_ == 0);
+    mirrored += e.frame_.mirrored_;
+  }
+  CHECK(mirrored == 5);
+  const auto found = find_arrangements(d.elements_, {});
+  REQUIRE(found.size() == 1);
+  CHECK(found[0].glide_);
+  CHECK(found[0].elements_.size() == 10);
+  // detect() joins them when glide reflections are on.
+  options.arrangement_.glide_ = true;
+  const Detection with_glide = testing::run_detect(g.svg(), options);
+  CHECK(with_glide.elements_.classes_.size() == 1);
+}

@@ -60,15 +60,13 @@ void place_groups(GeneratedScene& g, Rng& rng, Encoding enc, const std::string& 
                       Geom::Translate(rng.uniform(-0.2, 0.2), side * rng.uniform(1.1, 1.3));
   std::vector<Affine> partners;
   for (const Affine& t : leads) partners.push_back(pose * t);
-  const auto ia = g.place(a, leads, enc, 0);
-  const auto ib = g.place(b, partners, enc, 1);
+  g.place(a, leads, enc, 0);
+  g.place(b, partners, enc, 1);
   std::vector<int> ids;
   for (int k = 0; k < count; ++k) {
     ids.push_back(int(g.elements_.size()));
     g.elements_.push_back(group_truth(a, leads[std::size_t(k)], b, partners[std::size_t(k)], 2));
   }
-  (void)ia;
-  (void)ib;
   g.arrangements_.push_back({category, ids, closed, false});
 }
 
