@@ -13,8 +13,8 @@ namespace {
 
 /// Tolerances of "one relative pose": offset within this share of its length (or of the lead
 /// prototype's diagonal, for members that nearly coincide), turn within kTurnTolerance.
-constexpr double kOffsetTolerance = 0.2;
-constexpr double kTurnTolerance = 15.0 * kDegree;
+constexpr double kOffsetTolerance = 0.1;
+constexpr double kTurnTolerance = 10.0 * kDegree;
 
 /// Where b sits relative to a: its centroid in a's frame (prototype units) and its turn.
 struct RelativePose {
