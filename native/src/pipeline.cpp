@@ -1,6 +1,8 @@
 // detect(): the stages in the order of DESIGN.md's pipeline, each timed.
 #include "vecsym/pipeline.h"
 
+#include "vecsym/gaps.h"
+
 #include <chrono>
 
 namespace vecsym {
@@ -57,7 +59,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
     clock.lap("symmetry");
   }
   if (options.arrangements_ && go_on("elements")) {
-    d.elements_ = find_elements(d.scene_, d.samples_, d.matches_, d.symmetries_, options.element_);
+    d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, d.symmetries_, options);
     if (options.arrangement_.glide_) join_mirrored_classes(d.samples_, d.elements_);
     if (options.arrangement_.hierarchy_) add_groups(d.elements_, options.arrangement_);
     clock.lap("elements");
