@@ -63,6 +63,8 @@ Detection detect(const Document& document, const DetectOptions& options) {
   }
   if (options.arrangements_ && go_on("elements")) {
     d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, d.symmetries_, options);
+    if (options.arrangement_.glide_) join_mirrored_classes(d.samples_, d.elements_);
+    if (options.arrangement_.hierarchy_) add_groups(d.elements_, options.arrangement_);
     clock.lap("elements");
     if (go_on("arrangements")) {
       d.arrangements_ = find_arrangements(d.elements_, options.arrangement_, d.scene_.size_);
