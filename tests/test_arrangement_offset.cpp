@@ -76,6 +76,7 @@ TEST_CASE("elements offset from a bending path are one arrangement, its path the
   Elements elements;
   test::add_class(elements, offset_poses(70.0, 8, 100.0), 120.0);
   ArrangementOptions options;
+  options.offset_paths_ = true;
   const auto found = find_arrangements(elements, options);
   REQUIRE(found.size() == 1);
   CHECK(found[0].elements_.size() == 8);

@@ -239,7 +239,7 @@ TEST_CASE("the argument list Inkscape 1.2.2 passes for org.vecsym.detect") {
   CHECK(r.out.rfind("<svg", 0) == 0);
 }
 
-TEST_CASE("--threads=1 and --threads=2 print byte-identical reports") {
+TEST_CASE("reports are byte-identical with --threads=1 and --threads=2") {
   const std::string leaves = std::string(VECSYM_TEST_DATA) + "/examples/leaves.svg";
   for (const std::string& file : {leaves, write_file("two.svg", kTwo).string()}) {
     INFO(file);

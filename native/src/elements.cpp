@@ -81,7 +81,10 @@ class ElementFinder {
     std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
       return std::tie(matches[x].i_, matches[x].j_) < std::tie(matches[y].i_, matches[y].j_);
     });
-    for (std::size_t m : order) consider(matches[m]);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      if (k % 64 == 0 && options_.deadline_.expired()) break;
+      consider(matches[order[k]]);
+    }
     return finish();
   }
 

@@ -36,6 +36,8 @@ Detection detect(const Document& document, const DetectOptions& options) {
   Detection d;
   StageClock clock(d.timing_ms_);
   const Deadline deadline = Deadline::after(options.time_limit_);
+  DetectOptions limited = options;  // the stages that check the deadline themselves
+  limited.element_.deadline_ = deadline;
   // Each stage runs only while there is time left; a stage that is not reached is named.
   auto go_on = [&](const char* next) {
     if (!deadline.expired()) return true;
@@ -62,7 +64,8 @@ Detection detect(const Document& document, const DetectOptions& options) {
     clock.lap("symmetry");
   }
   if (options.arrangements_ && go_on("elements")) {
-    d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, d.symmetries_, options);
+    d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, d.symmetries_, limited);
+    if (deadline.expired()) d.stopped_at_ = "elements";  // cut short inside the stage
     if (options.arrangement_.glide_) join_mirrored_classes(d.samples_, d.elements_);
     if (options.arrangement_.hierarchy_) add_groups(d.elements_, options.arrangement_);
     clock.lap("elements");
@@ -71,7 +74,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
       clock.lap("arrangements");
     }
     if (options.unwarping_ && go_on("unwarp")) {
-      detect_unwarped(d, options, deadline);
+      detect_unwarped(d, limited, deadline);
       clock.lap("unwarp");
     }
   }

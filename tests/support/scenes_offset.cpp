@@ -94,13 +94,15 @@ const std::vector<SceneCategory>& offset_categories() {
   static const std::vector<SceneCategory> kCategories = {
       {"offset-curve",
        [](GeneratedScene& g, Rng& r, Encoding e) { place_tees(g, r, e, "offset-curve", bending_curve(r), false, r.uniform(95, 115)); },
-       {}, [](DetectOptions& o) { o.arrangement_.offset_paths_ = false; }},
+       [](DetectOptions& o) { o.arrangement_.offset_paths_ = true; },
+       [](DetectOptions& o) { o.arrangement_.offset_paths_ = false; }},
       {"offset-ring",
        [](GeneratedScene& g, Rng& r, Encoding e) {
          place_tees(g, r, e, "offset-ring", circle_curve(Point(500, 500), r.uniform(200, 260), r.uniform(0, 2 * kPi)),
                     true, r.uniform(95, 115));
        },
-       {}, [](DetectOptions& o) { o.arrangement_.offset_paths_ = false; }},
+       [](DetectOptions& o) { o.arrangement_.offset_paths_ = true; },
+       [](DetectOptions& o) { o.arrangement_.offset_paths_ = false; }},
       {"glide-curve",
        [](GeneratedScene& g, Rng& r, Encoding e) {
          const GuideCurve stem = s_curve(Point(150, 500), 720, r.uniform(60, 110), r.uniform(-0.5, 0.5));

@@ -69,8 +69,10 @@ struct ArrangementOptions {
   bool mirrored_ = true;      ///< §4.5 phantoms
   bool scaling_ = true;       ///< §4.6
   /// §6 "T shapes": find arrangements whose centroids lie off the path they follow, on the path
-  /// at a fixed offset from the centroids in each element's frame (default on).
-  bool offset_paths_ = true;
+  /// at a fixed offset from the centroids in each element's frame. Default off: on the Fig. 9
+  /// scenes the offset chain replaces the leaves' own row along the stem and §4.8 then finds
+  /// nothing (0/10 instead of 10/10); `--offset-paths=true` turns it on.
+  bool offset_paths_ = false;
   /// Smallest estimated offset that is tried, as a fraction of the element's bounding-box
   /// diagonal (default 0.15): below it the centroids follow the path closely enough. The offset
   /// chains replace the plain ones only when they are longer.

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "vecsym/deadline.h"
 #include "vecsym/geometry.h"
 #include "vecsym/matching.h"
 #include "vecsym/sampling.h"
@@ -58,6 +59,9 @@ struct Elements {
 };
 
 struct ElementOptions {
+  /// Element growing stops at the next match once this has passed (default: no limit); the
+  /// pipeline sets it from DetectOptions::time_limit_ (issue 8: never hang).
+  Deadline deadline_;
   /// d_ε of Eq. 3 as a fraction of scene size (paper: 1/100).
   double distance_tolerance_ = 0.01;
   /// |E| > N / min_fraction_denominator_ (paper: N/3).
