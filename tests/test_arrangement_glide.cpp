@@ -28,12 +28,6 @@ Elements alternating(int n, double step) {
   return elements;
 }
 
-const testing::SceneCategory& category(const std::string& name) {
-  for (const auto& c : testing::offset_categories())
-    if (c.name_ == name) return c;
-  FAIL("no category " << name);
-  throw;
-}
 
 }  // namespace
 
@@ -76,7 +70,7 @@ TEST_CASE("alternating mirrored elements are one glide arrangement, in order") {
 
 TEST_CASE("alternating mirrored leaves along curves and rings (issue 5)") {
   for (const char* name : {"glide-curve", "glide-ring"}) {
-    const auto& c = category(name);
+    const auto& c = testing::offset_category(name);
     const auto on = testing::run_category(c, kScenes);
     const auto off = testing::run_category(c, kScenes, c.off_);
     std::printf("%-12s on: %d/%d recovered, %d false; off: %d/%d\n", name, on.recovered_, on.truth_, on.false_,

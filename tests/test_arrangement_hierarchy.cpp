@@ -30,12 +30,6 @@ Elements two_classes(int n, bool alternate) {
   return elements;
 }
 
-const testing::SceneCategory& category(const std::string& name) {
-  for (const auto& c : testing::offset_categories())
-    if (c.name_ == name) return c;
-  FAIL("no category " << name);
-  throw;
-}
 
 }  // namespace
 
@@ -64,7 +58,7 @@ TEST_CASE("two classes alternating at equal steps are not groups") {
 }
 
 TEST_CASE("groups of two symbols around rings (issue 5, Fig. 13)") {
-  const auto& c = category("hierarchy-ring");
+  const auto& c = testing::offset_category("hierarchy-ring");
   const auto on = testing::run_category(c, kScenes);
   const auto off = testing::run_category(c, kScenes, c.off_);
   std::printf("hierarchy-ring   on: %d/%d recovered, %d false; off: %d/%d\n", on.recovered_, on.truth_, on.false_,
@@ -78,7 +72,7 @@ TEST_CASE("groups of two symbols around rings (issue 5, Fig. 13)") {
 // stage puts both symbols (and a distractor) into one class and only 3 of the 5 groups come
 // out. Runs and prints, does not block CI; fold into the case above when it passes.
 TEST_CASE("groups of two symbols along curves (issue 5, Fig. 13)", "[!mayfail]") {
-  const auto& c = category("hierarchy-curve");
+  const auto& c = testing::offset_category("hierarchy-curve");
   const auto on = testing::run_category(c, kScenes);
   const auto off = testing::run_category(c, kScenes, c.off_);
   std::printf("hierarchy-curve  on: %d/%d recovered, %d false; off: %d/%d\n", on.recovered_, on.truth_, on.false_,

@@ -30,12 +30,6 @@ std::vector<test::Pose> offset_poses(double offset, int n, double spacing) {
   return poses;
 }
 
-const testing::SceneCategory& category(const std::string& name) {
-  for (const auto& c : testing::offset_categories())
-    if (c.name_ == name) return c;
-  FAIL("no category " << name);
-  throw;
-}
 
 }  // namespace
 
@@ -90,7 +84,7 @@ TEST_CASE("elements offset from a bending path are one arrangement, its path the
 
 TEST_CASE("T shapes offset by 1-2 sizes along bending curves and rings (issue 5)") {
   for (const char* name : {"offset-curve", "offset-ring"}) {
-    const auto& c = category(name);
+    const auto& c = testing::offset_category(name);
     const auto on = testing::run_category(c, kScenes);
     std::printf("%-14s on: %d/%d recovered, %d false\n", name, on.recovered_, on.truth_, on.false_);
     INFO(name);
@@ -100,7 +94,7 @@ TEST_CASE("T shapes offset by 1-2 sizes along bending curves and rings (issue 5)
 }
 
 TEST_CASE("T shapes along bending curves fail with offset paths off") {
-  const auto& c = category("offset-curve");
+  const auto& c = testing::offset_category("offset-curve");
   const auto off = testing::run_category(c, kScenes, c.off_);
   std::printf("offset-curve off: %d/%d recovered\n", off.recovered_, off.truth_);
   CHECK(off.recall() < 0.5);

@@ -1,4 +1,5 @@
 // Generated scenes for offset paths, glide reflections and hierarchies (see scenes_offset.h).
+#include <stdexcept>
 #include "support/scenes_offset.h"
 
 #include <2geom/transforms.h>
@@ -134,6 +135,12 @@ const std::vector<SceneCategory>& offset_categories() {
        {}, [](DetectOptions& o) { o.arrangement_.hierarchy_ = false; }},
   };
   return kCategories;
+}
+
+const SceneCategory& offset_category(const std::string& name) {
+  for (const SceneCategory& c : offset_categories())
+    if (c.name_ == name) return c;
+  throw std::invalid_argument("no scene category " + name);
 }
 
 }  // namespace vecsym::testing
