@@ -4,18 +4,14 @@
 #include <cmath>
 #include <iterator>
 
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
 
+#include "rtree.h"
 #include "arrangement_detail.h"
 #include "mean_shift.h"
 
 namespace vecsym::arrangement_detail {
 namespace {
 
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
-using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
 using Value = std::pair<BPoint, std::uint32_t>;
 
 /// Log-space window of a relative tolerance: |log x − log m| ≤ log(1 + tol).

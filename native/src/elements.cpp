@@ -9,9 +9,8 @@
 #include <tuple>
 #include <limits>
 
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
 
+#include "rtree.h"
 #include "sample_index.h"
 #include "transform_fit.h"
 #include "vecsym/elements.h"
@@ -19,10 +18,6 @@
 namespace vecsym {
 namespace {
 
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
-using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
-using BBox = bg::model::box<BPoint>;
 
 /// Consecutive samples that may fail the Eq. 3 test inside a run (noise, jitter) before it ends.
 constexpr int kMaxGap = 2;

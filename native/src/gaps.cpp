@@ -3,6 +3,8 @@
 // back to the original samples.
 #include "vecsym/gaps.h"
 
+#include "rtree.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -11,16 +13,10 @@
 
 #include <2geom/path.h>
 
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
 
 namespace vecsym {
 namespace {
 
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
-using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
-using BBox = bg::model::box<BPoint>;
 
 /// An open end: where it is and the direction in which its curve leaves it.
 struct EndPoint {

@@ -1,6 +1,8 @@
 // Un-warping around a path (paper §4.8): PathFrame and the straightened scene.
 #include "vecsym/unwarp.h"
 
+#include "rtree.h"
+
 #include "vecsym/smooth_path.h"
 
 #include <2geom/transforms.h>
@@ -9,15 +11,9 @@
 #include <cmath>
 #include <map>
 
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
 
 namespace vecsym {
 
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
-using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
-using BBox = bg::model::box<BPoint>;
 using SegmentEntry = std::pair<BBox, std::size_t>;
 
 struct PathFrame::Index {
