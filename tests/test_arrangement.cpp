@@ -5,6 +5,7 @@
 #include <set>
 
 #include "support/synthetic_elements.h"
+#include "vecsym/curve_length.h"
 #include "vecsym/arrangement.h"
 
 using namespace vecsym;
@@ -107,7 +108,7 @@ TEST_CASE("positions increase along the path and lie on it") {
       REQUIRE(a.positions_.size() == a.elements_.size());
       for (std::size_t k = 1; k < a.positions_.size(); ++k) CHECK(a.positions_[k] >= a.positions_[k - 1]);
       double length = 0.0;
-      for (const Geom::Curve& c : a.path_) length += c.length(1e-4);
+      for (const Geom::Curve& c : a.path_) length += vecsym::curve_length(c, 1e-4);
       CHECK(a.positions_.back() <= length * (1 + 1e-6) + 1e-6);
     }
   }

@@ -6,6 +6,7 @@
 
 #include "../native/src/arrangement_detail.h"
 #include "support/synthetic_elements.h"
+#include "vecsym/curve_length.h"
 
 using namespace vecsym;
 using namespace vecsym::arrangement_detail;
@@ -14,7 +15,7 @@ namespace {
 
 double path_length(const Geom::Path& p) {
   double len = 0.0;
-  for (const Geom::Curve& c : p) len += c.length(1e-5);
+  for (const Geom::Curve& c : p) len += vecsym::curve_length(c, 1e-5);
   return len;
 }
 

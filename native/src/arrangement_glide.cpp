@@ -8,6 +8,7 @@
 
 #include <2geom/transforms.h>
 
+#include "vecsym/curve_length.h"
 #include "arrangement_limits.h"
 #include "transform_fit.h"
 
@@ -147,7 +148,7 @@ Arrangement build_glide_arrangement(const std::vector<Item>& units, bool closed,
   Arrangement a = build_arrangement(stand_ins, closed, elements, options);
   const std::vector<double> at = a.positions_;
   double length = 0.0;
-  for (std::size_t k = 0; k < a.path_.size_default(); ++k) length += a.path_[k].length(1e-4);
+  for (std::size_t k = 0; k < a.path_.size_default(); ++k) length += curve_length(a.path_[k], 1e-4);
   // Each phantom's two elements in path order: the one nearer the next phantom second.
   a.elements_.clear();
   a.positions_.clear();

@@ -8,6 +8,7 @@
 #include <2geom/elliptical-arc.h>
 #include <Eigen/Dense>
 
+#include "vecsym/curve_length.h"
 #include "arrangement_detail.h"
 
 namespace vecsym::arrangement_detail {
@@ -119,7 +120,7 @@ FittedPath fit_spline(const std::vector<Point>& p, bool closed) {
     const Point p0 = point(long(i) - 1), p1 = point(long(i)), p2 = point(long(i) + 1),
                 p3 = point(long(i) + 2);
     f.path_.appendNew<Geom::CubicBezier>(p1 + (p2 - p0) / 6.0, p2 - (p3 - p1) / 6.0, p2);
-    s += f.path_.back().length(kLengthTolerance);
+    s += curve_length(f.path_.back(), kLengthTolerance);
     if (i + 1 < n) f.positions_.push_back(s);
   }
   if (closed) f.path_.close(true);

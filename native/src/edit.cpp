@@ -1,6 +1,8 @@
 // Editing an arrangement in place (edit.h, paper §5.1): slide, spacing, scale.
 #include "vecsym/edit.h"
 
+#include "vecsym/curve_length.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -13,7 +15,7 @@ namespace {
 
 double path_length(const Geom::Path& path) {
   double sum = 0;
-  for (const Geom::Curve& c : path) sum += c.length(1e-3);
+  for (const Geom::Curve& c : path) sum += curve_length(c, 1e-3);
   return sum;
 }
 

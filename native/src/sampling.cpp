@@ -2,6 +2,8 @@
 /// signature of Eq. 1, arc-length weights and line/corner flags.
 #include "vecsym/sampling.h"
 
+#include "vecsym/curve_length.h"
+
 #include <algorithm>
 #include <array>
 #include <cassert>
@@ -63,7 +65,7 @@ SegmentTable make_table(const Geom::Curve& curve, double start, double spacing) 
   SegmentTable table;
   table.curve_ = &curve;
   table.start_ = start;
-  const double rough = curve.length(spacing * 0.01);
+  const double rough = curve_length(curve, spacing * 0.01);
   const std::size_t m =
       std::clamp<std::size_t>(std::size_t(std::ceil(4.0 * rough / spacing)), 8, 1u << 16);
   table.cumulative_.assign(m + 1, 0.0);
@@ -432,7 +434,7 @@ Samples sample(const Scene& scene, const SampleOptions& options) {
   double total = 0.0;
   for (const SceneCurve& curve : scene.curves_)
     for (std::size_t k = 0; k < curve.path_.size_closed(); ++k)
-      total += curve.path_[k].length(spacing);
+      total += curve_length(curve.path_[k], spacing);
   if (options.max_samples_ > 0 && total / spacing > double(options.max_samples_))
     spacing = total / double(options.max_samples_);
   out.spacing_ = spacing;

@@ -3,6 +3,7 @@
 
 #include "rtree.h"
 
+#include "vecsym/curve_length.h"
 #include "vecsym/smooth_path.h"
 
 #include <2geom/transforms.h>
@@ -36,7 +37,7 @@ PathFrame::PathFrame(const Geom::Path& path, double step) {
   // Dense polyline: each curve cut so that pieces are about `step` long.
   points_.push_back(path.initialPoint());
   for (const Geom::Curve& c : path) {
-    const double len = c.length(0.01 * step);
+    const double len = curve_length(c, 0.01 * step);
     const int n = std::max(1, static_cast<int>(std::ceil(len / std::max(step, 1e-12))));
     for (int k = 1; k <= n; ++k) points_.push_back(c.pointAt(double(k) / n));
   }
@@ -131,7 +132,7 @@ Point curves_centroid(const std::vector<const SceneCurve*>& curves, double step)
   double total = 0;
   for (const SceneCurve* curve : curves)
     for (const Geom::Curve& c : curve->path_) {
-      const double len = c.length(0.01 * step);
+      const double len = curve_length(c, 0.01 * step);
       const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
       Point prev = c.pointAt(0);
       for (int k = 1; k <= n; ++k) {
@@ -228,7 +229,7 @@ Scene unwarp_scene(const Scene& scene, const PathFrame& frame, double band, doub
     std::vector<Point> mapped;
     std::vector<bool> inside;
     for (const Geom::Curve& c : curve.path_) {
-      const double len = c.length(0.01 * step);
+      const double len = curve_length(c, 0.01 * step);
       const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
       for (int k = mapped.empty() ? 0 : 1; k <= n; ++k) {
         Point q = frame.to_straight(c.pointAt(double(k) / n));

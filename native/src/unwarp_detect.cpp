@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 
+#include "vecsym/curve_length.h"
 #include "vecsym/gaps.h"
 #include "vecsym/pipeline.h"
 #include "vecsym/smooth_path.h"
@@ -54,7 +55,7 @@ bool carried_rigidly(const Scene& scene, const SourceKey& key, double rigid_exte
 Geom::Path map_path_back(const Geom::Path& flat, const PathFrame& frame, double step) {
   std::vector<Point> pts;
   for (const Geom::Curve& c : flat) {
-    const int n = std::max(2, static_cast<int>(c.length(0.01 * step) / step));
+    const int n = std::max(2, static_cast<int>(curve_length(c, 0.01 * step) / step));
     for (int k = pts.empty() ? 0 : 1; k <= n; ++k) pts.push_back(frame.to_plane(c.pointAt(double(k) / n)));
   }
   if (pts.size() < 2) pts = {frame.to_plane(flat.initialPoint()), frame.to_plane(flat.finalPoint())};

@@ -7,6 +7,7 @@
 
 #include <2geom/svg-path-writer.h>
 
+#include "vecsym/curve_length.h"
 #include "vecsym/document.h"
 #include "vecsym/scene.h"
 
@@ -30,7 +31,7 @@ double relative_angle(const GuideCurve& c, const Affine& m, double s) {
 double length_of(const Geom::PathVector& pv) {
   double sum = 0;
   for (const auto& p : pv)
-    for (const auto& c : p) sum += c.length(1e-6);
+    for (const auto& c : p) sum += vecsym::curve_length(c, 1e-6);
   return sum;
 }
 
