@@ -8,28 +8,19 @@
 // segments, 10,000 transforms, 10,000 groups, use bombs, 50 MB) are generated into a temp dir.
 #include <catch2/catch.hpp>
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <chrono>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "support/files.h"
+#include "support/process.h"
 #include "support/canonical.h"
 #include "vecsym/document.h"
-
-extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -41,24 +32,16 @@ namespace {
 constexpr double kSmallSeconds = 120;
 constexpr double kBigSeconds = 540;
 
-struct Run {
-  int code = -1;
-  bool timed_out = false;
-  double seconds = 0;
-  std::string out, err;
-};
+using Run = vecsym::testing::ProcessRun;
+using vecsym::testing::read_file;
 
 fs::path scratch() {
   static const fs::path dir = vecsym::testing::scratch_dir("vecsym_test_bad_input_");
   return dir;
 }
 
-using vecsym::testing::read_file;
-
 fs::path write_file(const std::string& name, const std::string& bytes) {
-  fs::path p = scratch() / name;
-  std::ofstream(p, std::ios::binary) << bytes;
-  return p;
+  return vecsym::testing::write_file(scratch() / name, bytes);
 }
 
 fs::path bad(const std::string& name) { return fs::path(VECSYM_TEST_DATA) / "bad" / name; }
@@ -66,78 +49,32 @@ fs::path bad(const std::string& name) { return fs::path(VECSYM_TEST_DATA) / "bad
 /// Run the executable with `args`, stdin from `stdin_path`, killed after `deadline` seconds.
 Run run(const std::vector<std::string>& args, double deadline = kSmallSeconds,
         const fs::path& stdin_path = "/dev/null") {
-  static int counter = 0;
-  const std::string tag = std::to_string(++counter);
-  const fs::path out = scratch() / ("out" + tag), err = scratch() / ("err" + tag);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, stdin_path.c_str(), O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> words{VECSYM_EXE};
-  words.insert(words.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& w : words) argv.push_back(w.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const auto start = std::chrono::steady_clock::now();
-  Run r;
-  if (posix_spawn(&pid, VECSYM_EXE, &actions, nullptr, argv.data(), environ) != 0) {
-    posix_spawn_file_actions_destroy(&actions);
-    FAIL("cannot start " << VECSYM_EXE);
-  }
-  posix_spawn_file_actions_destroy(&actions);
-  int status = 0;
-  while (true) {
-    pid_t done = ::waitpid(pid, &status, WNOHANG);
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (done == pid) break;
-    if (r.seconds > deadline) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      r.timed_out = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  r.code = (!r.timed_out && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
+  return vecsym::testing::run_vecsym(args, deadline, stdin_path, scratch());
 }
-
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 /// A clear error: one stderr line starting "vecsym: " (then `prefix`), nothing on stdout, exit 2.
 void require_error(const Run& r, const std::string& prefix = "") {
-  INFO("stderr: " << r.err << " (" << r.seconds << " s)");
-  REQUIRE_FALSE(r.timed_out);
-  CHECK(r.code == 2);
-  CHECK(r.out.empty());
-  CHECK(lines(r.err) == 1);
-  CHECK(r.err.rfind("vecsym: " + prefix, 0) == 0);
+  vecsym::testing::require_clear_error(r, "vecsym: " + prefix);
 }
 
 /// Correct handling: exit 0, empty stderr, a document that loads again.
 void require_document(const Run& r) {
-  INFO("stderr: " << r.err.substr(0, 500) << " (" << r.seconds << " s)");
-  REQUIRE_FALSE(r.timed_out);
-  REQUIRE(r.code == 0);
-  CHECK(r.err.empty());
-  auto again = vecsym::load_document(r.out);
+  INFO("stderr: " << r.err_.substr(0, 500) << " (" << r.seconds_ << " s)");
+  REQUIRE_FALSE(r.timed_out_);
+  REQUIRE(r.code_ == 0);
+  CHECK(r.err_.empty());
+  auto again = vecsym::load_document(r.out_);
   INFO("output does not load: " << (again ? "" : again.error().message_));
   CHECK(static_cast<bool>(again));
 }
 
 /// Correct handling for --format=json: exit 0, empty stderr, a JSON report.
 nlohmann::json require_report(const Run& r) {
-  INFO("stderr: " << r.err.substr(0, 500) << " (" << r.seconds << " s)");
-  REQUIRE_FALSE(r.timed_out);
-  REQUIRE(r.code == 0);
-  CHECK(r.err.empty());
-  nlohmann::json report = nlohmann::json::parse(r.out, nullptr, false);
+  INFO("stderr: " << r.err_.substr(0, 500) << " (" << r.seconds_ << " s)");
+  REQUIRE_FALSE(r.timed_out_);
+  REQUIRE(r.code_ == 0);
+  CHECK(r.err_.empty());
+  nlohmann::json report = nlohmann::json::parse(r.out_, nullptr, false);
   REQUIRE_FALSE(report.is_discarded());
   REQUIRE(report.contains("document"));
   return report;
@@ -151,12 +88,12 @@ std::string require_round_trip(const fs::path& in, double deadline = kSmallSecon
   args.push_back(in.string());
   Run detected = run(args, deadline);
   require_document(detected);
-  fs::path tagged = write_file(in.filename().string() + ".tagged.svg", detected.out);
+  fs::path tagged = write_file(in.filename().string() + ".tagged.svg", detected.out_);
   Run cleared = run({"clear", tagged.string()}, deadline);
   require_document(cleared);
   const std::string input = read_file(in);
-  CHECK(vecsym::test::canonical_xml(cleared.out) == vecsym::test::canonical_xml(input));
-  return detected.out;
+  CHECK(vecsym::test::canonical_xml(cleared.out_) == vecsym::test::canonical_xml(input));
+  return detected.out_;
 }
 
 /// Edit on an input: either a clear error (nothing to edit) or a document; never anything else.
@@ -166,9 +103,9 @@ void require_edit_is_safe(const fs::path& in, const std::vector<std::string>& id
   for (const auto& id : ids) args.push_back("--id=" + id);
   args.push_back(in.string());
   Run r = run(args, deadline);
-  INFO("edit stderr: " << r.err);
-  REQUIRE_FALSE(r.timed_out);
-  if (r.code == 0)
+  INFO("edit stderr: " << r.err_);
+  REQUIRE_FALSE(r.timed_out_);
+  if (r.code_ == 0)
     require_document(r);
   else
     require_error(r);
@@ -207,8 +144,8 @@ TEST_CASE("bad input: binary garbage") {
   // NUL bytes inside an otherwise good document.
   fs::path nul = write_file("nul.svg", kSvgOpen + std::string("\0\0\0", 3) + triangle("a", 1, 1) + "</svg>");
   Run r = run({"detect", nul.string()});
-  REQUIRE_FALSE(r.timed_out);
-  if (r.code == 0)
+  REQUIRE_FALSE(r.timed_out_);
+  if (r.code_ == 0)
     require_document(r);
   else
     require_error(r, "cannot read document: ");
@@ -218,7 +155,7 @@ TEST_CASE("bad input: truncated document names the line and column") {
   for (const char* command : {"detect", "clear", "edit"}) {
     Run r = run({command, bad("truncated.svg").string()});
     require_error(r, "cannot read document: ");
-    CHECK(r.err.find("(line ") != std::string::npos);
+    CHECK(r.err_.find("(line ") != std::string::npos);
   }
 }
 
@@ -226,7 +163,7 @@ TEST_CASE("bad input: XML that is not SVG") {
   for (const char* command : {"detect", "clear", "edit"}) {
     Run r = run({command, bad("not_svg.xml").string()});
     require_error(r, "cannot read document: ");
-    CHECK(r.err.find("html") != std::string::npos);
+    CHECK(r.err_.find("html") != std::string::npos);
   }
 }
 
@@ -245,7 +182,7 @@ TEST_CASE("bad input: non-UTF-8 bytes are kept byte for byte") {
   CHECK(tagged.find("caf\xe9 \xff\xfe na\xefve") != std::string::npos);
   Run cleared = run({"clear", bad("non_utf8.svg").string()});
   require_document(cleared);
-  CHECK(cleared.out == read_file(bad("non_utf8.svg")));
+  CHECK(cleared.out_ == read_file(bad("non_utf8.svg")));
   require_edit_is_safe(bad("non_utf8.svg"));
   // Regression (fuzzer): the JSON report of a document with non-UTF-8 ids aborted in
   // nlohmann::json::dump; invalid bytes now become U+FFFD.
@@ -263,15 +200,15 @@ TEST_CASE("bad input: a UTF-8 byte order mark") {
 TEST_CASE("bad input: billion laughs stays harmless and its references survive") {
   Run r = run({"detect", bad("billion_laughs.svg").string()});
   require_document(r);
-  CHECK(r.seconds < kSmallSeconds);
-  CHECK(r.out.size() < 20 * read_file(bad("billion_laughs.svg")).size());
-  CHECK(r.out.find("lollol") == std::string::npos);
+  CHECK(r.seconds_ < kSmallSeconds);
+  CHECK(r.out_.size() < 20 * read_file(bad("billion_laughs.svg")).size());
+  CHECK(r.out_.find("lollol") == std::string::npos);
   // The entity reference is written back as a reference, not as the text "&lol9;".
-  CHECK(r.out.find("<title>&lol9;</title>") != std::string::npos);
+  CHECK(r.out_.find("<title>&lol9;</title>") != std::string::npos);
   require_round_trip(bad("billion_laughs.svg"));
   Run cleared = run({"clear", bad("billion_laughs.svg").string()});
   require_document(cleared);
-  CHECK(cleared.out == read_file(bad("billion_laughs.svg")));
+  CHECK(cleared.out_ == read_file(bad("billion_laughs.svg")));
 }
 
 // External entities are never fetched or read: the content of the file they name never appears.
@@ -286,14 +223,14 @@ TEST_CASE("bad input: external entities are never read") {
   for (const char* command : {"detect", "clear"}) {
     Run r = run({command, in.string()});
     require_document(r);
-    CHECK(r.out.find(secret) == std::string::npos);
-    CHECK(r.out.find("&xxe;") != std::string::npos);
+    CHECK(r.out_.find(secret) == std::string::npos);
+    CHECK(r.out_.find("&xxe;") != std::string::npos);
   }
   auto report = require_report(run({"detect", "--format=json", in.string()}));
   CHECK(report.dump().find(secret) == std::string::npos);
   Run passwd = run({"detect", bad("xxe.svg").string()});
   require_document(passwd);
-  CHECK(passwd.out.find("root:") == std::string::npos);
+  CHECK(passwd.out_.find("root:") == std::string::npos);
   require_round_trip(bad("xxe.svg"));
   require_edit_is_safe(in);
 }
@@ -359,7 +296,7 @@ TEST_CASE("bad input: a path of 1,000,000 segments") {
   CHECK(report["document"]["scene_size"].get<double>() > 2000);
   Run cleared = run({"clear", in.string()}, kBigSeconds);
   require_document(cleared);
-  CHECK(cleared.out == read_file(in));
+  CHECK(cleared.out_ == read_file(in));
 }
 
 // Limit: transform lists are parsed linearly; no count limit needed.
@@ -420,7 +357,7 @@ TEST_CASE("bad input: <use> chains that multiply into millions of copies are bou
   CHECK(small["document"]["skipped"]["use_limit"].get<int>() >= 1);
   Run cleared = run({"clear", in.string()});
   require_document(cleared);
-  CHECK(cleared.out == doc);
+  CHECK(cleared.out_ == doc);
   auto bounded = require_report(run({"detect", "--format=json", "--max-use-depth=2", in.string()}, kBigSeconds));
   CHECK(bounded["document"]["skipped"]["use_limit"].get<int>() >= 1);
 }
@@ -436,16 +373,18 @@ TEST_CASE("bad input: a 50 MB document") {
   for (int i = 0; i < 2'000; ++i) doc += "  " + triangle("t" + std::to_string(i), (i % 50) * 20.0, (i / 50) * 20.0) + "\n";
   doc += "</svg>\n";
   fs::path in = write_file("big.svg", doc);
-  Run detected = run({"detect", in.string()}, kBigSeconds);
+  // No --time-limit: in a loaded sanitizer build the default 30 s can pass before anything is
+  // found, and then (correctly) nothing is tagged; the deadline still bounds the run.
+  Run detected = run({"detect", "--time-limit=0", in.string()}, kBigSeconds);
   require_document(detected);
-  CHECK(detected.out.size() > doc.size());
+  CHECK(detected.out_.size() > doc.size());
   Run cleared = run({"clear", in.string()}, kBigSeconds);
   require_document(cleared);
-  CHECK(cleared.out == doc);
-  fs::path tagged = write_file("big.tagged.svg", detected.out);
+  CHECK(cleared.out_ == doc);
+  fs::path tagged = write_file("big.tagged.svg", detected.out_);
   Run back = run({"clear", tagged.string()}, kBigSeconds);
   require_document(back);
-  CHECK(vecsym::test::canonical_xml(back.out) == vecsym::test::canonical_xml(doc));
+  CHECK(vecsym::test::canonical_xml(back.out_) == vecsym::test::canonical_xml(doc));
 }
 
 // Limit: --max-input-mb (default 256). Over it: the clear error, for every command, from a file
@@ -512,14 +451,14 @@ TEST_CASE("bad input: a document tagged by an earlier run") {
   fs::path leaves = fs::path(VECSYM_TEST_DATA) / "examples" / "leaves.svg";
   Run first = run({"detect", leaves.string()});
   require_document(first);
-  fs::path once = write_file("leaves.once.svg", first.out);
+  fs::path once = write_file("leaves.once.svg", first.out_);
   Run second = run({"detect", once.string()});
   require_document(second);
-  CHECK(vecsym::test::canonical_xml(second.out) == vecsym::test::canonical_xml(first.out));
-  fs::path twice = write_file("leaves.twice.svg", second.out);
+  CHECK(vecsym::test::canonical_xml(second.out_) == vecsym::test::canonical_xml(first.out_));
+  fs::path twice = write_file("leaves.twice.svg", second.out_);
   Run cleared = run({"clear", twice.string()});
   require_document(cleared);
-  CHECK(vecsym::test::canonical_xml(cleared.out) == vecsym::test::canonical_xml(read_file(leaves)));
+  CHECK(vecsym::test::canonical_xml(cleared.out_) == vecsym::test::canonical_xml(read_file(leaves)));
   // Edit works on the older run's markup, without detecting again.
   Run edited = run({"edit", "--spacing=1.2", "--id=drop3", once.string()});
   require_document(edited);
@@ -532,7 +471,7 @@ TEST_CASE("bad input: hand-edited and broken vecsym markup") {
     require_document(run({command, bad("broken_markup.svg").string()}));
   }
   Run cleared = run({"clear", bad("broken_markup.svg").string()});
-  CHECK(cleared.out.find("vecsym:") == std::string::npos);
+  CHECK(cleared.out_.find("vecsym:") == std::string::npos);
   require_edit_is_safe(bad("broken_markup.svg"), {"t1"});
   require_edit_is_safe(bad("broken_markup.svg"), {"arr"});
   require_edit_is_safe(bad("broken_markup.svg"));
@@ -555,7 +494,7 @@ TEST_CASE("bad input: hand-edited and broken vecsym markup") {
   int index = 0;
   for (const auto& [from, to] : damages) {
     INFO(to);
-    std::string damaged = first.out;
+    std::string damaged = first.out_;
     for (std::size_t at = damaged.find(from); at != std::string::npos; at = damaged.find(from, at + to.size()))
       damaged.replace(at, from.size(), to);
     fs::path in = write_file("damaged" + std::to_string(index++) + ".svg", damaged);

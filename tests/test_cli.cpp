@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/files.h"
+#include "support/process.h"
 #include "colour.h"
 #include "vecsym/options.h"
 
@@ -18,35 +19,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
+using Run = vecsym::testing::ProcessRun;
+using vecsym::testing::read_file;
 
 fs::path scratch() {
   static const fs::path dir = vecsym::testing::scratch_dir("vecsym_test_cli_");
   return dir;
 }
 
-using vecsym::testing::read_file;
-
 fs::path write_file(const std::string& name, const std::string& bytes) {
-  fs::path p = scratch() / name;
-  std::ofstream(p, std::ios::binary) << bytes;
-  return p;
+  return vecsym::testing::write_file(scratch() / name, bytes);
 }
 
 /// Run the executable with `args` (shell words, already quoted as needed), stdin from `stdin_path`.
 Run run(const std::string& args, const std::string& stdin_path = "/dev/null") {
-  fs::path out = scratch() / "out", err = scratch() / "err";
-  std::string cmd = std::string("'") + VECSYM_EXE + "' " + args + " < '" + stdin_path + "' > '" +
-                    out.string() + "' 2> '" + err.string() + "'";
-  int status = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
+  return vecsym::testing::run_vecsym_shell(args, 600, stdin_path, scratch());
 }
 
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
@@ -60,30 +47,22 @@ const std::string kTwo =
 
 double scene_size(const std::string& json) { return nlohmann::json::parse(json)["document"]["scene_size"]; }
 
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
-
-void require_error(const Run& r, const std::string& prefix) {
-  INFO("stderr: " << r.err);
-  CHECK(r.code == 2);
-  CHECK(r.out.empty());
-  CHECK(lines(r.err) == 1);
-  CHECK(r.err.rfind(prefix, 0) == 0);
-}
+void require_error(const Run& r, const std::string& prefix) { vecsym::testing::require_clear_error(r, prefix); }
 
 }  // namespace
 
 TEST_CASE("version and help: every option with its default") {
   Run v = run("--version");
-  CHECK(v.code == 0);
-  CHECK(v.out == "vecsym 0.1.0\n");
-  CHECK(v.err.empty());
+  CHECK(v.code_ == 0);
+  CHECK(v.out_ == "vecsym 0.1.0\n");
+  CHECK(v.err_.empty());
   Run top = run("--help"), detect = run("detect --help");
-  CHECK(top.code == 0);
-  CHECK(detect.code == 0);
+  CHECK(top.code_ == 0);
+  CHECK(detect.code_ == 0);
   vecsym::DetectOptions options;
   vecsym::for_each_option(options, [&](const vecsym::OptionInfo& info) {
     std::string name = std::string("--") + info.name_ + " ";
-    for (const std::string* help : {&top.out, &detect.out}) {
+    for (const std::string* help : {&top.out_, &detect.out_}) {
       auto at = help->find(name);
       INFO(name);
       REQUIRE(at != std::string::npos);
@@ -92,47 +71,47 @@ TEST_CASE("version and help: every option with its default") {
     }
   });
   for (const char* own : {"--format", "--report", "--timing", "--verbose", "--id", "--overlay", "--symmetry-colour"})
-    CHECK(detect.out.find(own) != std::string::npos);
-  CHECK(top.out.find("clear") != std::string::npos);
+    CHECK(detect.out_.find(own) != std::string::npos);
+  CHECK(top.out_.find("clear") != std::string::npos);
 }
 
 TEST_CASE("unknown options are ignored, in any order, and the temp file need not end in .svg") {
   fs::path in = write_file("ink_ext_XXXXXX.svgQ63TZ3", kTwo);
   Run r = run("--tab=detect --foo=bar detect --unknown=1 --format=json --another " + q(in));
-  INFO(r.err);
-  CHECK(r.code == 0);
-  CHECK(r.err.empty());
-  CHECK(scene_size(r.out) == Approx(std::hypot(130.0, 140.0)));
+  INFO(r.err_);
+  CHECK(r.code_ == 0);
+  CHECK(r.err_.empty());
+  CHECK(scene_size(r.out_) == Approx(std::hypot(130.0, 140.0)));
 }
 
 TEST_CASE("the hidden command parameter selects the command, a positional one wins") {
   fs::path in = write_file("two.svg", kTwo);
   Run r = run("--command=detect --format=json " + q(in));
-  CHECK(r.code == 0);
-  CHECK(nlohmann::json::parse(r.out)["format"] == "vecsym-report");
+  CHECK(r.code_ == 0);
+  CHECK(nlohmann::json::parse(r.out_)["format"] == "vecsym-report");
   Run c = run("--command=clear " + q(in));
-  CHECK(c.code == 0);
-  CHECK(c.out == kTwo);  // nothing to clear: byte for byte
+  CHECK(c.code_ == 0);
+  CHECK(c.out_ == kTwo);  // nothing to clear: byte for byte
   Run p = run("detect --command=clear --format=json " + q(in));
-  CHECK(nlohmann::json::parse(p.out)["format"] == "vecsym-report");
+  CHECK(nlohmann::json::parse(p.out_)["format"] == "vecsym-report");
   require_error(run("--command=frobnicate " + q(in)), "vecsym: unknown command");
   require_error(run(q(in)), "vecsym: no command given");
 }
 
 TEST_CASE("the id option repeats and restricts the analysis") {
   fs::path in = write_file("two.svg", kTwo);
-  CHECK(scene_size(run("detect --format=json --id=small " + q(in)).out) == Approx(5.0));
-  CHECK(scene_size(run("detect --format=json --id=small --id=big " + q(in)).out) == Approx(std::hypot(130.0, 140.0)));
-  CHECK(scene_size(run("detect --format=json --id big " + q(in)).out) == Approx(50.0));
+  CHECK(scene_size(run("detect --format=json --id=small " + q(in)).out_) == Approx(5.0));
+  CHECK(scene_size(run("detect --format=json --id=small --id=big " + q(in)).out_) == Approx(std::hypot(130.0, 140.0)));
+  CHECK(scene_size(run("detect --format=json --id big " + q(in)).out_) == Approx(50.0));
 }
 
 TEST_CASE("an argument file holds one argument per line") {
   fs::path in = write_file("two.svg", kTwo);
   fs::path args = write_file("args.txt", "--command=detect\n--format=json\r\n\n--id=small\n--ignored=yes\n");
   Run r = run("--arg-file=" + q(args) + " " + q(in));
-  INFO(r.err);
-  CHECK(r.code == 0);
-  CHECK(scene_size(r.out) == Approx(5.0));
+  INFO(r.err_);
+  CHECK(r.code_ == 0);
+  CHECK(scene_size(r.out_) == Approx(5.0));
   require_error(run("--arg-file=" + q(scratch() / "missing.txt") + " " + q(in)), "vecsym: cannot read argument file");
 }
 
@@ -141,9 +120,9 @@ TEST_CASE("stdin: no path, or '-'") {
   Run file = run("detect --format=json " + q(in));
   Run none = run("detect --format=json", in.string());
   Run dash = run("detect --format=json -", in.string());
-  CHECK(none.code == 0);
-  CHECK(none.out == file.out);
-  CHECK(dash.out == file.out);
+  CHECK(none.code_ == 0);
+  CHECK(none.out_ == file.out_);
+  CHECK(dash.out_ == file.out_);
 }
 
 TEST_CASE("colours: decimal RGBA (signed or unsigned) or #rrggbbaa") {
@@ -158,27 +137,27 @@ TEST_CASE("colours: decimal RGBA (signed or unsigned) or #rrggbbaa") {
   CHECK_FALSE(parse_colour(""));
   CHECK(vecsym::css_colour(0x11223344u) == "#112233");
   fs::path in = write_file("two.svg", kTwo);
-  CHECK(run("detect --symmetry-colour=4278190335 " + q(in)).code == 0);
-  CHECK(run("detect --symmetry-colour=#11223344 " + q(in)).code == 0);
+  CHECK(run("detect --symmetry-colour=4278190335 " + q(in)).code_ == 0);
+  CHECK(run("detect --symmetry-colour=#11223344 " + q(in)).code_ == 0);
   require_error(run("detect --symmetry-colour=red " + q(in)), "vecsym: bad argument");
 }
 
 TEST_CASE("booleans as Inkscape passes them") {
   fs::path in = write_file("two.svg", kTwo);
-  CHECK(run("detect --overlay=false --group-elements=true --timing " + q(in)).code == 0);
-  CHECK(run("detect --overlay=true " + q(in)).code == 0);
+  CHECK(run("detect --overlay=false --group-elements=true --timing " + q(in)).code_ == 0);
+  CHECK(run("detect --overlay=true " + q(in)).code_ == 0);
   require_error(run("detect --overlay=maybe " + q(in)), "vecsym: bad argument");
   require_error(run("detect --sample-spacing=abc " + q(in)), "vecsym: bad argument");
   Run timing = run("detect --format=json --timing=true " + q(in));
-  CHECK(nlohmann::json::parse(timing.out).contains("timing_ms"));
-  CHECK_FALSE(nlohmann::json::parse(run("detect --format=json " + q(in)).out).contains("timing_ms"));
+  CHECK(nlohmann::json::parse(timing.out_).contains("timing_ms"));
+  CHECK_FALSE(nlohmann::json::parse(run("detect --format=json " + q(in)).out_).contains("timing_ms"));
 }
 
 TEST_CASE("bad input: one line on stderr, nothing on stdout, exit 2") {
   Run broken = run("detect " + q(write_file("broken.svg", "<svg xmlns=\"http://www.w3.org/2000/svg\">\n<path d=\"M 0 0\"\n")));
   require_error(broken, "vecsym: cannot read document: ");
-  CHECK(broken.err.find("(line ") != std::string::npos);
-  CHECK(broken.err.find(", column ") != std::string::npos);
+  CHECK(broken.err_.find("(line ") != std::string::npos);
+  CHECK(broken.err_.find(", column ") != std::string::npos);
   require_error(run("detect " + q(write_file("html.svg", "<html><body/></html>"))), "vecsym: cannot read document: ");
   require_error(run("detect " + q(write_file("empty.svg", ""))), "vecsym: cannot read document: ");
   require_error(run("clear " + q(write_file("empty.svg", ""))), "vecsym: cannot read document: ");
@@ -192,11 +171,11 @@ TEST_CASE("no geometry: the document unchanged, a valid empty report") {
   std::string text = "<?xml version=\"1.0\"?>\n<!-- nothing to see -->\n<svg xmlns=\"http://www.w3.org/2000/svg\">\n  <text x=\"1\" y=\"2\">only words</text>\n</svg>";
   fs::path in = write_file("text.svg", text);
   Run svg = run("detect " + q(in));
-  CHECK(svg.code == 0);
-  CHECK(svg.err.empty());
-  CHECK(svg.out == text);
+  CHECK(svg.code_ == 0);
+  CHECK(svg.err_.empty());
+  CHECK(svg.out_ == text);
   Run json = run("detect --format=json " + q(in));
-  auto report = nlohmann::json::parse(json.out);
+  auto report = nlohmann::json::parse(json.out_);
   CHECK(report["elements"].empty());
   CHECK(report["symmetries"].empty());
   CHECK(report["arrangements"].empty());
@@ -206,9 +185,9 @@ TEST_CASE("the report option writes the JSON as well, and failing to write it is
   fs::path in = write_file("two.svg", kTwo);
   fs::path report = scratch() / "report.json";
   Run r = run("detect --report=" + q(report) + " " + q(in));
-  CHECK(r.code == 0);
-  CHECK(r.err.empty());
-  CHECK(read_file(report) == run("detect --format=json " + q(in)).out);
+  CHECK(r.code_ == 0);
+  CHECK(r.err_.empty());
+  CHECK(read_file(report) == run("detect --format=json " + q(in)).out_);
   require_error(run("detect --report=" + q(scratch() / "no" / "such" / "dir.json") + " " + q(in)),
                 "vecsym: cannot write report: ");
 }
@@ -216,12 +195,12 @@ TEST_CASE("the report option writes the JSON as well, and failing to write it is
 TEST_CASE("verbose prints one summary line, and without it stderr stays empty") {
   fs::path in = write_file("two.svg", kTwo);
   Run quiet = run("detect " + q(in));
-  CHECK(quiet.err.empty());
+  CHECK(quiet.err_.empty());
   Run verbose = run("detect --verbose=true " + q(in));
-  CHECK(verbose.code == 0);
-  CHECK(lines(verbose.err) == 1);
-  CHECK(verbose.err.rfind("vecsym: ", 0) == 0);
-  CHECK(verbose.out == quiet.out);
+  CHECK(verbose.code_ == 0);
+  CHECK(vecsym::testing::count_lines(verbose.err_) == 1);
+  CHECK(verbose.err_.rfind("vecsym: ", 0) == 0);
+  CHECK(verbose.out_ == quiet.out_);
 }
 
 TEST_CASE("the argument list Inkscape 1.2.2 passes for org.vecsym.detect") {
@@ -233,10 +212,10 @@ TEST_CASE("the argument list Inkscape 1.2.2 passes for org.vecsym.detect") {
               "--signature-tolerance=0.1 --neighbourhood=10 --element-tolerance=0.01 --cluster-window=0.1 "
               "--min-elements=3 --group-elements=true --group-arrangements=true --overlay=true "
               "--symmetry-colour=3760294655 " + q(in));
-  INFO(r.err);
-  CHECK(r.code == 0);
-  CHECK(r.err.empty());
-  CHECK(r.out.rfind("<svg", 0) == 0);
+  INFO(r.err_);
+  CHECK(r.code_ == 0);
+  CHECK(r.err_.empty());
+  CHECK(r.out_.rfind("<svg", 0) == 0);
 }
 
 TEST_CASE("reports are byte-identical with --threads=1 and --threads=2") {
@@ -245,9 +224,9 @@ TEST_CASE("reports are byte-identical with --threads=1 and --threads=2") {
     INFO(file);
     Run one = run("detect --format=json --threads=1 '" + file + "'");
     Run two = run("detect --format=json --threads=2 '" + file + "'");
-    CHECK(one.code == 0);
-    CHECK(one.err.empty());
-    CHECK(!one.out.empty());
-    CHECK(two.out == one.out);
+    CHECK(one.code_ == 0);
+    CHECK(one.err_.empty());
+    CHECK(!one.out_.empty());
+    CHECK(two.out_ == one.out_);
   }
 }

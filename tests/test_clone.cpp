@@ -8,6 +8,7 @@
 
 #include "edit_document.h"
 #include "support/edit_checks.h"
+#include "support/files.h"
 #include "support/scenes.h"
 #include "svg_write.h"
 #include "vecsym/document.h"
@@ -37,8 +38,7 @@ int count(const std::string& text, const std::string& what) {
 /// (measured: at most 1.4%, on 57 of 1.2 million pixels).
 long differing_pixels(const std::string& a, const std::string& b, const std::string& name) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("vecsym-clone-" + name);
-  fs::create_directories(dir);
+  const fs::path dir = vecsym::testing::scratch_dir("vecsym_test_clone_" + name + "_");
   std::ofstream(dir / "a.svg") << a;
   std::ofstream(dir / "b.svg") << b;
   const std::string d = dir.string();

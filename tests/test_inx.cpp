@@ -9,6 +9,8 @@
 
 #include <pugixml.hpp>
 
+#include "support/process.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -23,15 +25,7 @@ std::vector<fs::path> descriptors() {
   return out;
 }
 
-std::string capture(const std::string& cmd) {
-  std::string out;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buffer[4096];
-    for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, p)) > 0;) out.append(buffer, n);
-    pclose(p);
-  }
-  return out;
-}
+using vecsym::testing::capture;
 
 /// Parameters Inkscape passes as --name=value: every <param> except notebooks.
 std::vector<pugi::xml_node> params(const pugi::xml_document& doc) {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "support/files.h"
+#include "support/process.h"
 #include "clear.h"
 #include "support/canonical.h"
 #include "svg_write.h"
@@ -48,17 +49,9 @@ fs::path scratch() {
 
 using vecsym::testing::read_file;
 
-void write_file(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
+using vecsym::testing::write_file;
 
-std::string capture(const std::string& cmd) {
-  std::string out;
-  if (FILE* p = popen(cmd.c_str(), "r")) {
-    char buffer[4096];
-    for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, p)) > 0;) out.append(buffer, n);
-    pclose(p);
-  }
-  return out;
-}
+using vecsym::testing::capture;
 
 /// Copy of `svg` with the overlay layer hidden.
 std::string hide_overlay(const std::string& svg) {

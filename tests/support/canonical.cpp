@@ -10,7 +10,8 @@
 namespace vecsym::test {
 namespace {
 
-void write(pugi::xml_node node, std::string& out) {
+/// One node's opening (or, for a node without an end tag, its whole) form.
+void write_open(pugi::xml_node node, std::string& out) {
   switch (node.type()) {
     case pugi::node_element: {
       out += '<';
@@ -23,10 +24,6 @@ void write(pugi::xml_node node, std::string& out) {
       }
       std::sort(attrs.begin(), attrs.end());
       for (const auto& [n, v] : attrs) out += " " + n + "=\"" + v + "\"";
-      out += '>';
-      for (auto c : node.children()) write(c, out);
-      out += "</";
-      out += node.name();
       out += '>';
       break;
     }
@@ -54,7 +51,33 @@ void write(pugi::xml_node node, std::string& out) {
       out += '>';
       break;
     default:
-      for (auto c : node.children()) write(c, out);
+      break;
+  }
+}
+
+/// The whole subtree, without recursion: test documents nest 10,000 deep (test_bad_input), too
+/// deep for the stack of a sanitizer build.
+void write(pugi::xml_node root, std::string& out) {
+  struct Step {
+    pugi::xml_node node_;
+    bool close_;
+  };
+  std::vector<Step> stack{{root, false}};
+  while (!stack.empty()) {
+    const Step step = stack.back();
+    stack.pop_back();
+    if (step.close_) {
+      out += "</";
+      out += step.node_.name();
+      out += '>';
+      continue;
+    }
+    write_open(step.node_, out);
+    const auto type = step.node_.type();
+    if (type != pugi::node_element && type != pugi::node_document) continue;
+    if (type == pugi::node_element) stack.push_back({step.node_, true});
+    std::vector<pugi::xml_node> children(step.node_.begin(), step.node_.end());
+    for (auto c = children.rbegin(); c != children.rend(); ++c) stack.push_back({*c, false});
   }
 }
 
