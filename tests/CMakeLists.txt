@@ -32,3 +32,14 @@ foreach(script ${VECSYM_E2E})
            COMMAND bash ${script} $<TARGET_FILE:vecsym> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e-${name})
   set_tests_properties(e2e:${name} PROPERTIES TIMEOUT 900)
 endforeach()
+# The fixed sample of 300 openclipart files (issue 8): two detect processes at a time, up to 60 s
+# a file. Labelled `sweep` so that the sanitizer pass of tests/setup.sh can leave it out.
+set_tests_properties(e2e:sweep_sample PROPERTIES TIMEOUT 3600 PROCESSORS 2 LABELS sweep)
+
+# The fuzz corpus (crashers found by the fuzzer included) replayed through the fuzz target, in
+# every build; no libFuzzer needed (tests/fuzz/replay_main.cpp).
+add_executable(fuzz_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_detect.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)
+target_link_libraries(fuzz_replay PRIVATE vecsym_extension)
+vecsym_warnings(fuzz_replay)
+add_test(NAME fuzz:corpus COMMAND fuzz_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
+set_tests_properties(fuzz:corpus PROPERTIES TIMEOUT 900)

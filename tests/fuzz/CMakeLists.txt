@@ -6,7 +6,8 @@
 #   cmake --build build-fuzz --target vecsym_fuzz
 #   mkdir -p fuzz-work && build-fuzz/tests/fuzz/vecsym_fuzz -max_total_time=1800 -timeout=10 \
 #     -rss_limit_mb=2048 -jobs=1 -artifact_prefix=fuzz-work/ fuzz-work tests/fuzz/corpus
-# Crashers go to tests/fuzz/corpus/ and become cases in tests/test_bad_input.cpp.
+# Crashers go to tests/fuzz/corpus/ (ctest fuzz:corpus replays it in every build, see
+# tests/CMakeLists.txt) and, where they show a kind of bad input, cases in tests/test_bad_input.cpp.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "VECSYM_FUZZ needs clang (CXX=clang++)")
 endif()
