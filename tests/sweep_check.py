@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Helpers for tests/sweep_openclipart.sh.
 
-  sweep_check.py sample N SEED FILE...      print a fixed random sample of N of the files (sorted first)
+  sweep_check.py sample N SEED LISTFILE     print a fixed random sample of N of the files listed in
+                                            LISTFILE, one a line (sorted first)
   sweep_check.py hide-overlay IN OUT        copy IN with vecsym's overlay layer hidden (display:none)
   sweep_check.py roundtrip LISTFILE         each line "ORIGINAL<TAB>CLEARED": print the originals whose
                                             canonical form differs (C14N 2.0, whitespace-only text
@@ -58,7 +59,11 @@ def hide_overlay(src, dst):
 
 def main(argv):
     if argv[0] == "sample":
-        n, seed, files = int(argv[1]), int(argv[2]), sorted(argv[3:])
+        # The list comes from a file, not the command line: xargs would split 7,000 names into
+        # several invocations, each printing its own sample.
+        with open(argv[3], encoding="utf-8") as f:
+            files = sorted(line.rstrip("\n") for line in f if line.strip())
+        n, seed = int(argv[1]), int(argv[2])
         for f in random.Random(seed).sample(files, min(n, len(files))):
             print(f)
         return 0
