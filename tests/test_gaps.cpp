@@ -168,11 +168,10 @@ TEST_CASE("gaps: without bridging the cut outlines fail", "[evaluation]") {
   }
 }
 
-// Known short of issue 5's 85% (issue 5 open): the rotation of a ring of cut outlines is found in
-// 10 of 12 scenes, with bridging on or off alike: bridging joins pieces for element detection
-// (§5, §6), symmetry detection (§4.3) still sees the pieces. Runs and prints without blocking
-// CI; fold into the case above when it passes.
-TEST_CASE("gaps: the symmetries of cut rings", "[!mayfail][evaluation]") {
+// Symmetry patches grown onto one piece of a bridged outline try its other pieces, also when
+// they were written as separate elements (polygons; §5, §6): a ring of cut outlines keeps its
+// rotation.
+TEST_CASE("gaps: the symmetries of cut rings", "[evaluation]") {
   for (const auto& [category, r] : results()) {
     INFO(category << ": symmetries " << r.first.symmetry_recalled_ << "/" << r.first.symmetry_truth_);
     CHECK(r.first.symmetry_recall() >= 0.85);

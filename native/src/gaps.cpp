@@ -277,11 +277,27 @@ void restore(Elements& elements, const JoinedScene& joined, const Samples& js, c
 
 }  // namespace
 
+std::vector<GapBridge> gap_bridges(const Samples& samples, const ElementOptions& options) {
+  if (!options.bridge_gaps_ || samples.size() == 0) return {};
+  return find_gap_bridges(samples, samples.scale_.length(options.gap_distance_), options.gap_angle_);
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> bridged_curves(const Samples& samples,
+                                                                 const std::vector<GapBridge>& bridges) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (const GapBridge& b : bridges) {
+    const std::size_t x = samples.runs_[b.a_.run_].curve_, y = samples.runs_[b.b_.run_].curve_;
+    out.push_back({std::min(x, y), std::max(x, y)});
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 Elements find_elements_across_gaps(const Scene& scene, const Samples& samples, const std::vector<Match>& matches,
                                    const std::vector<Symmetry>& symmetries, const DetectOptions& options) {
   const ElementOptions& eo = options.element_;
-  if (!eo.bridge_gaps_ || samples.size() == 0) return find_elements(scene, samples, matches, symmetries, eo);
-  const std::vector<GapBridge> bridges = find_gap_bridges(samples, samples.scale_.length(eo.gap_distance_), eo.gap_angle_);
+  const std::vector<GapBridge> bridges = gap_bridges(samples, eo);
   if (bridges.empty()) return find_elements(scene, samples, matches, symmetries, eo);
   const JoinedScene joined = join_gaps(scene, samples, bridges);
   const Samples js = sample(joined.scene_, options.sample_);

@@ -60,7 +60,9 @@ Detection detect(const Document& document, const DetectOptions& options) {
     clock.lap("match");
   }
   if (go_on("symmetry")) {
-    d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, options.symmetry_, threads);
+    // Patches grown onto one piece of an outline cut by short gaps try the others (§5, §6).
+    d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, options.symmetry_, threads,
+                                      bridged_curves(d.samples_, gap_bridges(d.samples_, options.element_)));
     clock.lap("symmetry");
   }
   if (options.arrangements_ && go_on("elements")) {

@@ -121,13 +121,14 @@ struct Candidate {
 class Detector {
  public:
   Detector(const Scene& scene, const Samples& samples, const std::vector<Match>& matches,
-           const SymmetryOptions& options, int threads)
+           const SymmetryOptions& options, int threads,
+           const std::vector<std::pair<std::size_t, std::size_t>>& outlines)
       : scene_(scene), s_(samples), matches_(matches), o_(options), index_(samples), threads_(threads) {
     size_ = samples.scale_.scene_size_ > 0 ? samples.scale_.scene_size_ : 1.0;
     eps_ = o_.distance_tolerance_ * size_;
     tight_ = std::min(eps_, o_.verify_tolerance_ * size_);
     ref_ = scene.bbox_ ? scene.bbox_->midpoint() : Point(0, 0);
-    group_shapes();
+    group_shapes(outlines);
     shape_length_.assign(scene.curves_.size(), 0.0);
     for (const SampleRun& run : samples.runs_) shape_length_[shape_[run.curve_]] += run.length_;
   }
@@ -169,7 +170,11 @@ class Detector {
   /// Shapes: the subpaths of one node whose bounding boxes overlap (transitively, boxes grown by
   /// d_ε). A leaf's outline and vein are one shape; instances written as subpaths of one path
   /// lie apart and are separate shapes. Sweep over boxes sorted by x per node (near-linear).
-  void group_shapes() {
+  /// Motifs, for patch growing: the shapes joined by `outlines`, the pieces of an outline drawn
+  /// across gaps (§5, §6) in whatever nodes they were written. A patch that reaches one piece
+  /// tries them all; scores still count each piece as its shape (a bridge between two curves
+  /// that only touch end to end does not make them one shape).
+  void group_shapes(const std::vector<std::pair<std::size_t, std::size_t>>& outlines) {
     const std::size_t n = scene_.curves_.size();
     shape_.resize(n);
     std::iota(shape_.begin(), shape_.end(), std::size_t{0});
@@ -207,14 +212,26 @@ class Detector {
       active.push_back(c);
     }
     for (std::size_t c = 0; c < n; ++c) shape_[c] = find(c);
+    motif_ = shape_;
+    auto motif_of = [&](std::size_t c) {
+      while (motif_[c] != c) c = motif_[c] = motif_[motif_[c]];
+      return c;
+    };
+    for (const auto& [a, b] : outlines) {
+      if (a >= n || b >= n) continue;
+      const std::size_t ra = motif_of(a), rb = motif_of(b);
+      if (ra != rb) motif_[std::max(ra, rb)] = std::min(ra, rb);
+    }
+    for (std::size_t c = 0; c < n; ++c) motif_[c] = motif_of(c);
     curve_run_.assign(n, -1);
     for (std::size_t r = 0; r < s_.runs_.size(); ++r) curve_run_[s_.runs_[r].curve_] = long(r);
-    shape_curves_.assign(n, {});
+    motif_curves_.assign(n, {});
     for (std::size_t c = 0; c < n; ++c)
-      if (curve_run_[c] >= 0) shape_curves_[shape_[c]].push_back(c);
+      if (curve_run_[c] >= 0) motif_curves_[motif_[c]].push_back(c);
   }
-  std::vector<long> curve_run_;                        ///< per scene curve: its sample run or −1
-  std::vector<std::vector<std::size_t>> shape_curves_;  ///< per representative: its curves
+  std::vector<long> curve_run_;                         ///< per scene curve: its sample run or −1
+  std::vector<std::size_t> motif_;                      ///< per scene curve: its motif (a representative)
+  std::vector<std::vector<std::size_t>> motif_curves_;  ///< per motif representative: its curves
   /// Generation marks for "visited" while growing patches, one set per task.
   struct Marks {
     explicit Marks(std::size_t n) : mark_(n, 0) {}
@@ -356,14 +373,14 @@ class Detector {
         }
       }
     }
-    // The other subpaths of the shapes reached (a leaf's vein when the seeds lie on its outline)
-    // are part of the same motif: try their samples too.
-    std::vector<std::size_t> shapes;
-    for (std::uint32_t i : a) shapes.push_back(shape_[curve_of(i)]);
-    std::sort(shapes.begin(), shapes.end());
-    shapes.erase(std::unique(shapes.begin(), shapes.end()), shapes.end());
-    for (std::size_t shape : shapes)
-      for (std::size_t curve : shape_curves_[shape]) {
+    // The other subpaths of the motifs reached (a leaf's vein when the seeds lie on its outline,
+    // the other pieces of an outline cut by gaps) are part of the same motif: try them too.
+    std::vector<std::size_t> motifs;
+    for (std::uint32_t i : a) motifs.push_back(motif_[curve_of(i)]);
+    std::sort(motifs.begin(), motifs.end());
+    motifs.erase(std::unique(motifs.begin(), motifs.end()), motifs.end());
+    for (std::size_t motif : motifs)
+      for (std::size_t curve : motif_curves_[motif]) {
         const SampleRun& run = s_.runs_[std::size_t(curve_run_[curve])];
         for (std::size_t i = run.begin_; i < run.end_; ++i) {
           if (mark[i] == generation) continue;
@@ -702,9 +719,10 @@ class Detector {
 
 std::vector<Symmetry> detect_symmetries(const Scene& scene, const Samples& samples,
                                         const std::vector<Match>& matches,
-                                        const SymmetryOptions& options, int threads) {
+                                        const SymmetryOptions& options, int threads,
+                                        const std::vector<std::pair<std::size_t, std::size_t>>& outlines) {
   if (samples.size() == 0 || matches.empty()) return {};
-  return Detector(scene, samples, matches, options, threads).run();
+  return Detector(scene, samples, matches, options, threads, outlines).run();
 }
 
 }  // namespace vecsym

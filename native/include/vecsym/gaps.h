@@ -5,6 +5,7 @@
 /// endpoint"). Traced art breaks outlines into pieces; joined across their gaps the pieces are
 /// one curve again, and elements are found on the joined curves.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "vecsym/elements.h"
@@ -36,6 +37,15 @@ struct GapBridge {
 /// not depend on the order or direction in which the pieces were drawn (ties are broken by
 /// position). Both ends of one run may bridge to each other (an outline with one gap).
 std::vector<GapBridge> find_gap_bridges(const Samples& samples, double max_distance, double max_angle_deg);
+
+/// The bridges `options` ask for (gap_distance_, gap_angle_): none when bridge_gaps_ is off.
+std::vector<GapBridge> gap_bridges(const Samples& samples, const ElementOptions& options);
+
+/// The pairs of scene curves that the bridges join (the curves of the two runs of each bridge,
+/// a curve with itself when both ends of one run meet), sorted: the outlines drawn in pieces
+/// that symmetry detection treats as one shape (detect_symmetries).
+std::vector<std::pair<std::size_t, std::size_t>> bridged_curves(const Samples& samples,
+                                                                 const std::vector<GapBridge>& bridges);
 
 /// The scene with every chain of bridged curves joined into one continuous curve: the pieces in
 /// chain order, each traversed forwards or backwards as the chain runs, consecutive pieces joined

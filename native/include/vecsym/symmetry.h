@@ -2,6 +2,7 @@
 /// Matches ─► transformation spaces ─► mean-shift ─► verified symmetries (paper §3, §4.3;
 /// Mitra et al. 2006 for clustering and patch growing).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vecsym/geometry.h"
@@ -71,8 +72,12 @@ struct SymmetryOptions {
 /// Cluster the matches in four transformation spaces, verify each mode by growing patches,
 /// merge rotation multiples into cyclic orders and translation multiples into the base period.
 /// `threads`: the four spaces are clustered and verified on that many threads; same result.
+/// `outlines`: pairs of scene curves that are one outline drawn in pieces (the curves joined
+/// across short gaps, gaps.h bridged_curves(); paper §5, §6): a patch grown onto one piece
+/// tries the others, as it tries the other subpaths of a motif.
 std::vector<Symmetry> detect_symmetries(const Scene& scene, const Samples& samples,
                                         const std::vector<Match>& matches,
-                                        const SymmetryOptions& options = {}, int threads = 1);
+                                        const SymmetryOptions& options = {}, int threads = 1,
+                                        const std::vector<std::pair<std::size_t, std::size_t>>& outlines = {});
 
 }  // namespace vecsym
