@@ -15,6 +15,8 @@ namespace {
 /// prototype's diagonal, for members that nearly coincide), turn within kTurnTolerance.
 constexpr double kOffsetTolerance = 0.1;
 constexpr double kTurnTolerance = 10.0 * kDegree;
+/// Members of one class whose scales differ by more than this ratio are two kinds.
+constexpr double kKindScaleGap = 1.1;
 
 /// Where b sits relative to a: its centroid in a's frame (prototype units) and its turn.
 struct RelativePose {
@@ -80,20 +82,62 @@ Element group_element(const Elements& elements, std::size_t a, std::size_t b) {
   return g;
 }
 
+/// The kinds of a class: its members split by handedness and, within one handedness, at every
+/// gap between sorted scales wider than kKindScaleGap. Two symbols the element stage put into
+/// one class as scaled or mirrored copies of each other (a drop read as a smaller leaf) are two
+/// kinds, each a candidate side of a group as a class is; one symbol at one size is one kind.
+std::vector<std::vector<std::size_t>> kinds_of(const Elements& elements, const ElementClass& cls) {
+  std::vector<std::vector<std::size_t>> out;
+  for (bool mirrored : {false, true}) {
+    std::vector<std::size_t> side;
+    for (std::size_t e : cls.elements_)
+      if (elements.elements_[e].frame_.mirrored_ == mirrored) side.push_back(e);
+    std::stable_sort(side.begin(), side.end(), [&](std::size_t x, std::size_t y) {
+      return elements.elements_[x].frame_.scale_ < elements.elements_[y].frame_.scale_;
+    });
+    for (std::size_t k = 0; k < side.size(); ++k) {
+      const double scale = elements.elements_[side[k]].frame_.scale_;
+      if (k == 0 || scale > kKindScaleGap * elements.elements_[side[k - 1]].frame_.scale_) out.emplace_back();
+      out.back().push_back(side[k]);
+    }
+  }
+  for (std::vector<std::size_t>& kind : out) std::sort(kind.begin(), kind.end());
+  return out;
+}
+
 }  // namespace
 
 void add_groups(Elements& elements, const ArrangementOptions& options) {
   const std::size_t classes = elements.classes_.size();
   const std::size_t min_groups = std::size_t(std::max(options.min_elements_, 2));
   std::vector<bool> grouped(elements.elements_.size(), false);
+  // Sides of candidate groups: whole classes against each other, and inside one class its kinds
+  // (two symbols in one class) against each other and themselves.
+  struct Sides {
+    std::vector<std::size_t> a_, b_;
+    bool same_class_, same_side_;
+  };
+  std::vector<Sides> sides;
   for (std::size_t ca = 0; ca < classes; ++ca) {
-    for (std::size_t cb = ca; cb < classes; ++cb) {
-      const auto& am = elements.classes_[ca].elements_;
-      const auto& bm = elements.classes_[cb].elements_;
-      const bool same = ca == cb;
+    const auto kinds = kinds_of(elements, elements.classes_[ca]);
+    if (kinds.size() < 2) {
+      sides.push_back({elements.classes_[ca].elements_, elements.classes_[ca].elements_, true, true});
+    } else {
+      for (std::size_t ka = 0; ka < kinds.size(); ++ka)
+        for (std::size_t kb = ka; kb < kinds.size(); ++kb) sides.push_back({kinds[ka], kinds[kb], true, ka == kb});
+    }
+    for (std::size_t cb = ca + 1; cb < classes; ++cb)
+      sides.push_back({elements.classes_[ca].elements_, elements.classes_[cb].elements_, false, false});
+  }
+  for (const Sides& pair : sides) {
+    {
+      const std::size_t ca = elements.elements_[pair.a_.front()].class_;
+      const auto& am = pair.a_;
+      const auto& bm = pair.b_;
+      const bool same = pair.same_side_;
       if (am.size() < (same ? 2 : 1) * min_groups || bm.size() < min_groups) continue;
       // Candidate groups: mutual nearest partners, clearly nearer than any other. Inside one
-      // class (two symbols the element stage could not tell apart, or two copies of one at a
+      // side (two symbols the element stage could not tell apart, or two copies of one at a
       // fixed pose) both readings are candidates; mirror pairs are §4.5's, not groups.
       std::vector<RelativePose> poses;
       for (std::size_t a : am) {
@@ -102,15 +146,17 @@ void add_groups(Elements& elements, const ArrangementOptions& options) {
         if (grouped[nb.index_] || !(nb.first_ < options.group_margin_ * nb.second_)) continue;
         const Nearest na = nearest(elements, nb.index_, am);
         if (na.index_ != a || !(na.first_ < options.group_margin_ * na.second_)) continue;
+        if (pair.same_class_) {
+          const Affine t = elements.elements_[a].from_prototype_.inverse() * elements.elements_[nb.index_].from_prototype_;
+          if (t.det() < 0 && Geom::distance(elements.elements_[nb.index_].centroid_ * t, elements.elements_[a].centroid_) <=
+                                 options.distance_tolerance_ * nb.first_)
+            continue;
+        }
         if (!same) {
           poses.push_back(relative_pose(elements, a, nb.index_));
           continue;
         }
         if (nb.index_ < a) continue;  // each pair once
-        const Affine t = elements.elements_[a].from_prototype_.inverse() * elements.elements_[nb.index_].from_prototype_;
-        if (t.det() < 0 && Geom::distance(elements.elements_[nb.index_].centroid_ * t, elements.elements_[a].centroid_) <=
-                               options.distance_tolerance_ * nb.first_)
-          continue;
         poses.push_back(relative_pose(elements, a, nb.index_));
         poses.push_back(relative_pose(elements, nb.index_, a));
       }

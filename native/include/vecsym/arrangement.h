@@ -92,7 +92,8 @@ struct ArrangementOptions {
 /// spacing or size it applies to, so `scene_size` does not change the result (it is taken for
 /// the uniform stage signature).
 /// §4.5 future work (Fig. 13): pairs of elements (of two classes, or of one class when the
-/// element stage could not tell two symbols apart; mirror pairs excluded) that are each other's
+/// element stage could not tell two symbols apart: its kinds, members at one handedness and
+/// scale, are then paired like classes; mirror pairs excluded) that are each other's
 /// nearest partners by group_margin_ and repeat at one relative pose (offset and turn in the
 /// first member's frame) are appended to `elements` as group elements (Element::members_ lists
 /// the parts) of a new class, one class per repeated pose.
