@@ -14,7 +14,6 @@ using namespace vecsym::arrangement_detail;
 
 namespace {
 
-constexpr int kScenes = 10;
 
 /// Leaves alternating sides of the x axis: left ones turned by +40°, right ones their mirror
 /// images; every step of `step` is a glide reflection.
@@ -71,10 +70,9 @@ TEST_CASE("alternating mirrored elements are one glide arrangement, in order") {
 TEST_CASE("alternating mirrored leaves along curves and rings (issue 5)") {
   for (const char* name : {"glide-curve", "glide-ring"}) {
     const auto& c = testing::offset_category(name);
-    const auto on = testing::run_category(c, kScenes);
-    const auto off = testing::run_category(c, kScenes, c.off_);
-    std::printf("%-12s on: %d/%d recovered, %d false; off: %d/%d\n", name, on.recovered_, on.truth_, on.false_,
-                off.recovered_, off.truth_);
+    const testing::ComparisonRow row = testing::compare({c}, {}).front();
+    const testing::CategoryTally &on = row.on_, &off = row.off_;
+    std::printf("%s\n", testing::comparison_line(row).c_str());
     INFO(name);
     CHECK(on.recall() >= 0.85);
     CHECK(on.false_ * 10 <= on.scenes_);

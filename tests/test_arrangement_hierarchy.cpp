@@ -12,8 +12,6 @@ using namespace vecsym;
 
 namespace {
 
-constexpr int kScenes = 10;
-
 /// Two classes: leads along a row, partners beside each lead at one pose (or, with `alternate`,
 /// the two classes alternating at equal steps along the row: no pair is nearer than another).
 Elements two_classes(int n, bool alternate) {
@@ -58,25 +56,21 @@ TEST_CASE("two classes alternating at equal steps are not groups") {
 }
 
 TEST_CASE("groups of two symbols around rings (issue 5, Fig. 13)") {
-  const auto& c = testing::offset_category("hierarchy-ring");
-  const auto on = testing::run_category(c, kScenes);
-  const auto off = testing::run_category(c, kScenes, c.off_);
-  std::printf("hierarchy-ring   on: %d/%d recovered, %d false; off: %d/%d\n", on.recovered_, on.truth_, on.false_,
-              off.recovered_, off.truth_);
+  const testing::ComparisonRow row = testing::compare({testing::offset_category("hierarchy-ring")}, {}).front();
+  const testing::CategoryTally &on = row.on_, &off = row.off_;
+  std::printf("%s\n", testing::comparison_line(row).c_str());
   CHECK(on.recall() >= 0.85);
   CHECK(on.false_ * 10 <= on.scenes_);
   CHECK(off.recall() < 0.5);
 }
 
-// Known short of issue 5's 85%: along S-curves 8 of 10 scenes. In the other two the element
-// stage puts both symbols (and a distractor) into one class and only 3 of the 5 groups come
-// out. Runs and prints, does not block CI; fold into the case above when it passes.
-TEST_CASE("groups of two symbols along curves (issue 5, Fig. 13)", "[!mayfail]") {
-  const auto& c = testing::offset_category("hierarchy-curve");
-  const auto on = testing::run_category(c, kScenes);
-  const auto off = testing::run_category(c, kScenes, c.off_);
-  std::printf("hierarchy-curve  on: %d/%d recovered, %d false; off: %d/%d\n", on.recovered_, on.truth_, on.false_,
-              off.recovered_, off.truth_);
+// Along S-curves the element stage may put both symbols (and a distractor) into one class, the
+// smaller symbol as a scaled or mirrored copy of the other: add_groups tells the two kinds apart
+// by scale and handedness.
+TEST_CASE("groups of two symbols along curves (issue 5, Fig. 13)") {
+  const testing::ComparisonRow row = testing::compare({testing::offset_category("hierarchy-curve")}, {}).front();
+  const testing::CategoryTally &on = row.on_, &off = row.off_;
+  std::printf("%s\n", testing::comparison_line(row).c_str());
   CHECK(off.recall() < 0.5);
   CHECK(on.false_ * 10 <= on.scenes_);
   CHECK(on.recall() >= 0.85);

@@ -14,7 +14,6 @@ using namespace vecsym::arrangement_detail;
 
 namespace {
 
-constexpr int kScenes = 10;
 
 /// Poses along y = a·sin(x/w) at equal arc length, centroids `offset` to the left of the curve,
 /// each turned with the tangent (the motif's offset is along its own −y).
@@ -85,7 +84,7 @@ TEST_CASE("elements offset from a bending path are one arrangement, its path the
 TEST_CASE("T shapes offset by 1-2 sizes along bending curves and rings (issue 5)") {
   for (const char* name : {"offset-curve", "offset-ring"}) {
     const auto& c = testing::offset_category(name);
-    const auto on = testing::run_category(c, kScenes);
+    const auto on = testing::run_category(c);
     std::printf("%-14s on: %d/%d recovered, %d false\n", name, on.recovered_, on.truth_, on.false_);
     INFO(name);
     CHECK(on.recall() >= 0.85);
@@ -95,7 +94,7 @@ TEST_CASE("T shapes offset by 1-2 sizes along bending curves and rings (issue 5)
 
 TEST_CASE("T shapes along bending curves fail with offset paths off") {
   const auto& c = testing::offset_category("offset-curve");
-  const auto off = testing::run_category(c, kScenes, c.off_);
+  const auto off = testing::run_category(c, c.off_);
   std::printf("offset-curve off: %d/%d recovered\n", off.recovered_, off.truth_);
   CHECK(off.recall() < 0.5);
 }

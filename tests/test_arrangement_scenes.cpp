@@ -1,7 +1,7 @@
 // Arrangements end to end (issue 3, "Done when"): generated SVG scenes with ground truth through
 // the whole pipeline (vecsym::detect). Per category at least 90% of the true arrangements are
 // recovered, at most one false arrangement per ten scenes, element centroids within 1% of the
-// scene size. Prints the table.
+// scene size. Prints the table. Then issue 5's on/off comparison of every category.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -10,6 +10,7 @@
 #include <map>
 
 #include "support/scene_table.h"
+#include "support/scenes_limits.h"
 #include "support/scenes_offset.h"
 
 using namespace vecsym;
@@ -130,64 +131,69 @@ const std::map<std::string, Maker>& makers() {
   return m;
 }
 
+/// Issue 3's categories as rows of the scene table (defaults, no capability of their own).
+std::vector<SceneCategory> earlier_categories() {
+  std::vector<SceneCategory> rows;
+  for (const auto& [name, make] : makers()) rows.push_back(placed_category(name, make));
+  return rows;
+}
+
 }  // namespace
 
 TEST_CASE("arrangements end to end on generated scenes") {
-  struct Tally {
-    int scenes = 0, truth = 0, recovered = 0, false_ = 0;
-    double worst = 0.0;
-  };
-  std::map<std::string, Tally> tally;
   int scenes = 0, false_total = 0;
   double worst = 0.0;
-  for (const auto& [category, make] : makers()) {
-    for (int s = 0; s < kScenes; ++s) {
-      const GeneratedScene g = category_scene(category, make, s);
-      const Detection d = run_detect(g.svg());
-      const ArrangementScore score = score_arrangements(g, d);
-      if (std::getenv("VECSYM_DUMP") && (score.recovered_ < score.truth_ || score.false_ > 0))
-        dump_scene(category, s, g, d);
-      Tally& t = tally[category];
-      ++t.scenes;
-      t.truth += score.truth_;
-      t.recovered += score.recovered_;
-      t.false_ += score.false_;
-      t.worst = std::max(t.worst, score.worst_centroid_error_);
-      ++scenes;
-      false_total += score.false_;
-      worst = std::max(worst, score.worst_centroid_error_);
-    }
+  std::vector<std::pair<std::string, CategoryTally>> tally;
+  for (const SceneCategory& c : earlier_categories()) {
+    tally.emplace_back(c.name_, run_category(c));
+    const CategoryTally& t = tally.back().second;
+    scenes += t.scenes_;
+    false_total += t.false_;
+    worst = std::max(worst, t.worst_);
   }
   std::printf("arrangements end to end (%d scenes per category, encodings rotate, jitter 0.3%%, 2 distractors)\n",
               kScenes);
   std::printf("category              truth  recovered  false  worst centroid/scene\n");
   for (const auto& [category, t] : tally)
-    std::printf("%-20s %6d %8.1f%% %6d %10.4f\n", category.c_str(), t.truth,
-                t.truth ? 100.0 * t.recovered / t.truth : 100.0, t.false_, t.worst);
+    std::printf("%-20s %6d %8.1f%% %6d %10.4f\n", category.c_str(), t.truth_, 100.0 * t.recall(), t.false_, t.worst_);
   std::printf("false arrangements per 10 scenes: %.2f; worst centroid error %.4f of scene size\n",
               10.0 * false_total / scenes, worst);
   for (const auto& [category, t] : tally) {
     INFO(category);
-    CHECK(t.recovered >= 0.9 * t.truth);
+    CHECK(t.recovered_ >= 0.9 * t.truth_);
   }
   CHECK(false_total * 10 <= scenes);
   CHECK(worst <= 0.01);
 }
 
-// Issue 5's comparison: every category above and every issue-5 category, with the issue-5
-// capabilities on (the defaults) and off (issue5_off). A row is a name, a scene factory and the
-// options it runs with (SceneCategory); more categories are more rows. The categories above must
-// not get worse with the capabilities on.
+// Issue 5's comparison, the complete table in one run: every category above (issue 3) and every
+// issue-5 category (Fig. 9, straight-line art, gaps, offset paths, glide reflections,
+// hierarchies), with every issue-5 capability on (the defaults and the row's options) and off
+// (issue5_off). A row is a name, a scene factory and the options it runs with (SceneCategory);
+// more categories are more rows. The categories above must not get worse with the capabilities
+// on; the issue-5 categories recover at least 85% of their arrangements and symmetries and fail
+// with the capabilities off.
 TEST_CASE("issue 5 capabilities on and off per category", "[evaluation]") {
-  std::vector<SceneCategory> rows;
-  for (const auto& [name, make] : makers()) rows.push_back({name, make});
+  std::vector<SceneCategory> rows = earlier_categories();
   const std::size_t earlier = rows.size();
+  rows.push_back(fig9_category());
+  for (const SceneCategory& c : straight_categories()) rows.push_back(c);
+  for (const SceneCategory& c : gap_categories()) rows.push_back(c);
   for (const SceneCategory& c : offset_categories()) rows.push_back(c);
-  const std::vector<ComparisonRow> table = compare(rows, kScenes);
-  std::printf("issue 5 capabilities on / off (%d scenes per category)\n%s", kScenes, comparison_table(table).c_str());
-  for (std::size_t k = 0; k < earlier; ++k) {
-    INFO(table[k].name_);
-    CHECK(table[k].on_.recovered_ >= table[k].off_.recovered_);
-    CHECK(table[k].on_.false_ <= table[k].off_.false_);
+  const std::vector<ComparisonRow> table = compare(rows);
+  std::printf("issue 5 capabilities on / off (scenes per category: 10, straight and gaps 12)\n%s",
+              comparison_table(table).c_str());
+  for (std::size_t k = 0; k < table.size(); ++k) {
+    const ComparisonRow& r = table[k];
+    INFO(comparison_line(r));
+    if (k < earlier) {
+      CHECK(r.on_.recovered_ >= r.off_.recovered_);
+      CHECK(r.on_.false_ <= r.off_.false_);
+      CHECK(r.on_.symmetry_recalled_ >= r.off_.symmetry_recalled_);
+    } else {
+      CHECK(r.on_.recall() >= 0.85);
+      CHECK(r.on_.symmetry_recall() >= 0.85);
+      CHECK(r.off_.recall() < 0.85);
+    }
   }
 }

@@ -20,8 +20,6 @@ using vecsym::test::make_scene;
 
 namespace {
 
-constexpr int kScenes = 12;  // per category
-
 /// A circle of radius 100 at (500, 500) cut into three arcs with 6-unit gaps, drawn in the order
 /// and directions given (`reverse` bit k reverses arc k).
 std::vector<Geom::PathVector> cut_circle(const std::vector<int>& order, unsigned reverse) {
@@ -136,17 +134,12 @@ TEST_CASE("gaps: elements across gaps name every piece as their source", "[gaps]
 
 namespace {
 
-const std::map<std::string, std::pair<CategoryResult, CategoryResult>>& results() {
+/// Results per category (12 scenes) with bridging on and off, computed once for the cases below.
+const std::vector<ComparisonRow>& results() {
   static const auto table = [] {
-    std::map<std::string, std::pair<CategoryResult, CategoryResult>> out;
-    DetectOptions on, off;
-    off.element_.bridge_gaps_ = false;
-    for (const std::string& category : gap_categories()) {
-      auto make = [&](int s) { return gap_scene(category, s); };
-      out[category] = {evaluate(make, on, kScenes), evaluate(make, off, kScenes)};
-      std::printf("%s\n", table_row(category, out[category].first, out[category].second).c_str());
-    }
-    return out;
+    const std::vector<ComparisonRow> rows = compare(gap_categories(), {});
+    std::printf("%s", comparison_table(rows).c_str());
+    return rows;
   }();
   return table;
 }
@@ -154,17 +147,17 @@ const std::map<std::string, std::pair<CategoryResult, CategoryResult>>& results(
 }  // namespace
 
 TEST_CASE("gaps: cut and shuffled outlines recover their arrangements with bridging", "[evaluation]") {
-  for (const auto& [category, r] : results()) {
-    INFO(category << ": arrangements " << r.first.recovered_ << "/" << r.first.truth_);
-    CHECK(r.first.recall() >= 0.85);
-    CHECK(r.first.false_ * 10 <= r.first.scenes_);
+  for (const ComparisonRow& r : results()) {
+    INFO(comparison_line(r));
+    CHECK(r.on_.recall() >= 0.85);
+    CHECK(r.on_.false_ * 10 <= r.on_.scenes_);
   }
 }
 
 TEST_CASE("gaps: without bridging the cut outlines fail", "[evaluation]") {
-  for (const auto& [category, r] : results()) {
-    INFO(category << ": arrangements " << r.second.recovered_ << "/" << r.second.truth_);
-    CHECK(r.second.recall() < 0.85);
+  for (const ComparisonRow& r : results()) {
+    INFO(comparison_line(r));
+    CHECK(r.off_.recall() < 0.85);
   }
 }
 
@@ -172,15 +165,16 @@ TEST_CASE("gaps: without bridging the cut outlines fail", "[evaluation]") {
 // they were written as separate elements (polygons; §5, §6): a ring of cut outlines keeps its
 // rotation.
 TEST_CASE("gaps: the symmetries of cut rings", "[evaluation]") {
-  for (const auto& [category, r] : results()) {
-    INFO(category << ": symmetries " << r.first.symmetry_recalled_ << "/" << r.first.symmetry_truth_);
-    CHECK(r.first.symmetry_recall() >= 0.85);
+  for (const ComparisonRow& r : results()) {
+    INFO(comparison_line(r));
+    CHECK(r.on_.symmetry_recall() >= 0.85);
   }
 }
 
 TEST_CASE("gaps: the drawing order and direction of the pieces do not change what is found", "[evaluation]") {
   int differ = 0, scenes = 0;
-  for (const std::string& category : gap_categories()) {
+  for (const SceneCategory& c : gap_categories()) {
+    const std::string& category = c.name_;
     for (int s = 0; s < 6; ++s) {
       const GeneratedScene a = gap_scene(category, s, 1), b = gap_scene(category, s, 2);
       REQUIRE(a.svg() != b.svg());

@@ -5,7 +5,6 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
-#include <map>
 
 #include "support/scenes_limits.h"
 
@@ -14,20 +13,13 @@ using namespace vecsym::testing;
 
 namespace {
 
-constexpr int kScenes = 12;  // per category: each motif and each encoding in turn
-
-/// Results per category with corners on and off, computed once for both test cases.
-const std::map<std::string, std::pair<CategoryResult, CategoryResult>>& results() {
+/// Results per category (12 scenes: each motif and each encoding in turn) with corners on and
+/// off, computed once for both test cases.
+const std::vector<ComparisonRow>& results() {
   static const auto table = [] {
-    std::map<std::string, std::pair<CategoryResult, CategoryResult>> out;
-    DetectOptions on, off;
-    off.match_.corners_ = false;
-    for (const std::string& category : straight_categories()) {
-      auto make = [&](int s) { return straight_scene(category, s); };
-      out[category] = {evaluate(make, on, kScenes), evaluate(make, off, kScenes)};
-      std::printf("%s\n", table_row(category, out[category].first, out[category].second).c_str());
-    }
-    return out;
+    const std::vector<ComparisonRow> rows = compare(straight_categories(), {});
+    std::printf("%s", comparison_table(rows).c_str());
+    return rows;
   }();
   return table;
 }
@@ -35,19 +27,18 @@ const std::map<std::string, std::pair<CategoryResult, CategoryResult>>& results(
 }  // namespace
 
 TEST_CASE("straight-line art: arrangements and symmetries recovered with corner features", "[evaluation]") {
-  for (const auto& [category, r] : results()) {
-    INFO(category << ": arrangements " << r.first.recovered_ << "/" << r.first.truth_ << ", symmetries "
-                  << r.first.symmetry_recalled_ << "/" << r.first.symmetry_truth_);
-    CHECK(r.first.recall() >= 0.85);
-    CHECK(r.first.symmetry_recall() >= 0.85);
-    CHECK(r.first.false_ * 10 <= r.first.scenes_);
+  for (const ComparisonRow& r : results()) {
+    INFO(comparison_line(r));
+    CHECK(r.on_.recall() >= 0.85);
+    CHECK(r.on_.symmetry_recall() >= 0.85);
+    CHECK(r.on_.false_ * 10 <= r.on_.scenes_);
   }
 }
 
 TEST_CASE("straight-line art: without corner features the categories fail", "[evaluation]") {
-  for (const auto& [category, r] : results()) {
-    INFO(category << ": arrangements " << r.second.recovered_ << "/" << r.second.truth_);
-    CHECK(r.second.recall() < 0.85);
+  for (const ComparisonRow& r : results()) {
+    INFO(comparison_line(r));
+    CHECK(r.off_.recall() < 0.85);
   }
 }
 

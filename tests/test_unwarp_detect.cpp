@@ -9,25 +9,10 @@
 using namespace vecsym;
 using namespace vecsym::testing;
 
-namespace {
-
-constexpr int kScenes = 10;
-
-/// The Fig. 9 scene scored on its secondary row only.
-GeneratedScene secondary_row(int s) {
-  GeneratedScene g = fig9_scene(std::uint64_t(100 + s));
-  g.arrangements_ = {g.arrangements_[1]};
-  return g;
-}
-
-}  // namespace
-
 TEST_CASE("unwarp detect: the Fig. 9 row appears only after straightening", "[evaluation]") {
-  DetectOptions on, off;
-  off.unwarping_ = false;
-  const CategoryResult with = evaluate(secondary_row, on, kScenes);
-  const CategoryResult without = evaluate(secondary_row, off, kScenes);
-  std::printf("%s\n", table_row("fig9 (unwarp)", with, without).c_str());
+  const ComparisonRow row = compare({fig9_category()}, {}).front();
+  const CategoryTally &with = row.on_, &without = row.off_;
+  std::printf("%s\n", comparison_line(row).c_str());
   INFO("secondary rows recovered with un-warping " << with.recovered_ << "/" << with.truth_ << ", without "
                                                    << without.recovered_);
   CHECK(with.recall() >= 0.85);

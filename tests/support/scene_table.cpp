@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <utility>
 
 namespace vecsym::testing {
 
@@ -23,6 +24,10 @@ GeneratedScene category_scene(const std::string& name, const SceneMaker& make, i
   g.distractor(rng, Point(rng.uniform(80, 200), rng.uniform(80, 200)), 70);
   g.distractor(rng, Point(rng.uniform(800, 920), rng.uniform(800, 920)), 70);
   return g;
+}
+
+SceneCategory placed_category(const std::string& name, const SceneMaker& make, OptionsTweak options, OptionsTweak off) {
+  return {name, [name, make](int k) { return category_scene(name, make, k); }, std::move(options), std::move(off)};
 }
 
 void dump_scene(const std::string& category, int k, const GeneratedScene& g, const Detection& d) {
@@ -48,51 +53,69 @@ void dump_scene(const std::string& category, int k, const GeneratedScene& g, con
   }
 }
 
-void CategoryTally::add(const ArrangementScore& s) {
+void CategoryTally::add(const ArrangementScore& a, const SymmetryScore& s) {
   ++scenes_;
-  truth_ += s.truth_;
-  recovered_ += s.recovered_;
-  false_ += s.false_;
-  worst_ = std::max(worst_, s.worst_centroid_error_);
+  truth_ += a.truth_;
+  recovered_ += a.recovered_;
+  false_ += a.false_;
+  worst_ = std::max(worst_, a.worst_centroid_error_);
+  for (int k = 0; k < 4; ++k) {
+    symmetry_truth_ += s.truth_[k];
+    symmetry_recalled_ += s.recalled_[k];
+  }
 }
 
-CategoryTally run_category(const SceneCategory& category, int scenes, const OptionsTweak& extra) {
+CategoryTally run_category(const SceneCategory& category, const OptionsTweak& extra) {
   DetectOptions options;
   if (category.options_) category.options_(options);
   if (extra) extra(options);
   CategoryTally tally;
-  for (int k = 0; k < scenes; ++k) {
-    const GeneratedScene g = category_scene(category.name_, category.make_, k);
+  for (int k = 0; k < category.scenes_; ++k) {
+    const GeneratedScene g = category.scene_(k);
     const Detection d = run_detect(g.svg(), options);
     const ArrangementScore score = score_arrangements(g, d);
     if (std::getenv("VECSYM_DUMP") && (score.recovered_ < score.truth_ || score.false_ > 0))
       dump_scene(category.name_, k, g, d);
-    tally.add(score);
+    tally.add(score, score_symmetries(g, d));
   }
   return tally;
 }
 
 void issue5_off(DetectOptions& options) {
+  options.unwarping_ = false;
+  options.match_.corners_ = false;
+  options.element_.bridge_gaps_ = false;
   options.arrangement_.offset_paths_ = false;
   options.arrangement_.glide_ = false;
   options.arrangement_.hierarchy_ = false;
 }
 
-std::vector<ComparisonRow> compare(const std::vector<SceneCategory>& categories, int scenes,
-                                   const OptionsTweak& off) {
+std::vector<ComparisonRow> compare(const std::vector<SceneCategory>& categories, const OptionsTweak& off) {
   std::vector<ComparisonRow> rows;
-  for (const SceneCategory& c : categories) rows.push_back({c.name_, run_category(c, scenes), run_category(c, scenes, off)});
+  for (const SceneCategory& c : categories) rows.push_back({c.name_, run_category(c), run_category(c, off ? off : c.off_)});
   return rows;
 }
 
+std::string comparison_header() {
+  return "category              on: arrangements        symmetries      false | off: arrangements        "
+         "symmetries      false";
+}
+
+std::string comparison_line(const ComparisonRow& row) {
+  auto part = [](const CategoryTally& r) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%4d/%-4d %5.1f%%  %3d/%-3d %5.1f%%  %5d", r.recovered_, r.truth_, 100.0 * r.recall(),
+                  r.symmetry_recalled_, r.symmetry_truth_, 100.0 * r.symmetry_recall(), r.false_);
+    return std::string(buf);
+  };
+  char line[256];
+  std::snprintf(line, sizeof line, "%-21s %s | %s", row.name_.c_str(), part(row.on_).c_str(), part(row.off_).c_str());
+  return line;
+}
+
 std::string comparison_table(const std::vector<ComparisonRow>& rows) {
-  std::string out = "category              truth  recall on  false on  recall off  false off\n";
-  char line[160];
-  for (const ComparisonRow& r : rows) {
-    std::snprintf(line, sizeof line, "%-20s %6d %9.1f%% %9d %10.1f%% %10d\n", r.name_.c_str(), r.on_.truth_,
-                  100.0 * r.on_.recall(), r.on_.false_, 100.0 * r.off_.recall(), r.off_.false_);
-    out += line;
-  }
+  std::string out = comparison_header() + "\n";
+  for (const ComparisonRow& r : rows) out += comparison_line(r) + "\n";
   return out;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// The table of generated scene categories (issues 3 and 5): each row a scene factory, the options
-/// it runs with and the switch that turns its capability off, and the one way every suite builds
-/// scene k of a category (seed, encoding, jitter, distractors), runs it and tallies the score.
+/// it runs with and the switch that turns its capability off, and the one way every suite runs a
+/// category's scenes and tallies arrangements (issue 3's rules) and symmetries.
 #include <functional>
 #include <string>
 #include <vector>
@@ -11,13 +11,15 @@
 namespace vecsym::testing {
 
 using SceneMaker = std::function<void(GeneratedScene&, Rng&, Encoding)>;
+using SceneFactory = std::function<GeneratedScene(int)>;
 using OptionsTweak = std::function<void(DetectOptions&)>;
 
 struct SceneCategory {
   std::string name_;
-  SceneMaker make_;
+  SceneFactory scene_;         ///< scene k of the category
   OptionsTweak options_ = {};  ///< this row's options on top of the defaults (empty: the defaults)
   OptionsTweak off_ = {};      ///< switches the row's own capability off (empty: none, an earlier category)
+  int scenes_ = 10;            ///< scenes its suite runs
 };
 
 /// The encodings scene k uses in turn (k mod 5).
@@ -27,22 +29,30 @@ const std::vector<Encoding>& scene_encodings();
 /// encoding k mod 5, 0.3% control-point jitter, the arrangement(s), then two distractors.
 GeneratedScene category_scene(const std::string& name, const SceneMaker& make, int k);
 
+/// A category whose scene k is category_scene(name, make, k).
+SceneCategory placed_category(const std::string& name, const SceneMaker& make, OptionsTweak options = {},
+                              OptionsTweak off = {});
+
 /// What a scene and its detection looked like (truth centroids, elements, arrangements), printed.
 void dump_scene(const std::string& category, int k, const GeneratedScene& g, const Detection& d);
 
-/// Scores summed over the scenes of one category.
+/// Scores summed over the scenes of one category: arrangements by the rules of issue 3
+/// (score_arrangements), symmetries by recall (score_symmetries, all types together).
 struct CategoryTally {
   int scenes_ = 0, truth_ = 0, recovered_ = 0, false_ = 0;
+  int symmetry_truth_ = 0, symmetry_recalled_ = 0;
   double worst_ = 0.0;  ///< worst centroid error, fraction of scene size
-  void add(const ArrangementScore& s);
+  void add(const ArrangementScore& a, const SymmetryScore& s);
   double recall() const { return truth_ ? double(recovered_) / truth_ : 1.0; }
+  double symmetry_recall() const { return symmetry_truth_ ? double(symmetry_recalled_) / symmetry_truth_ : 1.0; }
 };
 
-/// Run `scenes` scenes of a category: default options, the row's options_, then `extra`. With
+/// Run the category's scenes_ scenes: default options, the row's options_, then `extra`. With
 /// VECSYM_DUMP set, scenes not fully recovered (or with a false arrangement) are dumped.
-CategoryTally run_category(const SceneCategory& category, int scenes, const OptionsTweak& extra = {});
+CategoryTally run_category(const SceneCategory& category, const OptionsTweak& extra = {});
 
-/// Every issue-5 capability switched off: the "off" column of the comparison table.
+/// Every issue-5 capability switched off: un-warping, corners, gap bridging, offset paths, glide
+/// reflections and hierarchies. The "off" column of the comparison table.
 void issue5_off(DetectOptions& options);
 
 /// One row of the comparison: a category with every capability on (the defaults) and off.
@@ -50,10 +60,13 @@ struct ComparisonRow {
   std::string name_;
   CategoryTally on_, off_;
 };
-/// Run every category both ways (`off` applied after the row's own options).
-std::vector<ComparisonRow> compare(const std::vector<SceneCategory>& categories, int scenes,
-                                   const OptionsTweak& off = issue5_off);
-/// One line per category: recall and false arrangements with the capabilities on and off.
+/// Run every category both ways (`off` applied after the row's own options; empty: each row's
+/// own off_).
+std::vector<ComparisonRow> compare(const std::vector<SceneCategory>& categories, const OptionsTweak& off = issue5_off);
+/// The header line of comparison_table() and the line of one row: arrangements recovered and
+/// recall, symmetries recalled and recall, false arrangements, on and off.
+std::string comparison_header();
+std::string comparison_line(const ComparisonRow& row);
 std::string comparison_table(const std::vector<ComparisonRow>& rows);
 
 }  // namespace vecsym::testing

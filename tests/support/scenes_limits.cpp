@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <numeric>
 
@@ -21,6 +20,15 @@ GeneratedScene fig9_scene(std::uint64_t seed) {
   g.arrangements_.push_back({"primary", leaf_ids, false, false});
   g.arrangements_.push_back({"fig9", drop_ids, false, false});
   return g;
+}
+
+SceneCategory fig9_category() {
+  auto secondary_row = [](int k) {
+    GeneratedScene g = fig9_scene(std::uint64_t(100 + k));
+    g.arrangements_ = {g.arrangements_[1]};
+    return g;
+  };
+  return {"fig9", secondary_row, {}, [](DetectOptions& o) { o.unwarping_ = false; }};
 }
 
 namespace {
@@ -181,13 +189,27 @@ GeneratedScene layout_scene(const std::string& category, const std::string& layo
   return g;
 }
 
+/// Categories of 12 scenes (each motif and encoding in turn), scene k of `name` being
+/// scene(name, k), with their capability switched off by `off`.
+std::vector<SceneCategory> twelve_scene_categories(const std::vector<std::string>& names,
+                                                   const std::function<GeneratedScene(const std::string&, int)>& scene,
+                                                   const OptionsTweak& off) {
+  std::vector<SceneCategory> out;
+  for (const std::string& name : names) out.push_back({name, [name, scene](int k) { return scene(name, k); }, {}, off, 12});
+  return out;
+}
+
 std::uint64_t category_seed(const std::string& category, int seed) {
   return std::uint64_t(1000 + seed) * 31 + std::hash<std::string>{}(category) % 1000;
 }
 
 }  // namespace
 
-std::vector<std::string> straight_categories() { return {"straight-curve", "straight-ring", "straight-row"}; }
+std::vector<SceneCategory> straight_categories() {
+  return twelve_scene_categories({"straight-curve", "straight-ring", "straight-row"},
+                                 [](const std::string& name, int k) { return straight_scene(name, k); },
+                                 [](DetectOptions& o) { o.match_.corners_ = false; });
+}
 
 GeneratedScene straight_scene(const std::string& category, int seed) {
   static const std::vector<Encoding> kEncodings = {Encoding::kShapes, Encoding::kPaths, Encoding::kSubpaths,
@@ -198,7 +220,11 @@ GeneratedScene straight_scene(const std::string& category, int seed) {
   return layout_scene(category, layout, name, rng, kEncodings[std::size_t(seed) % kEncodings.size()], nullptr, nullptr);
 }
 
-std::vector<std::string> gap_categories() { return {"gaps-curved", "gaps-straight-curve", "gaps-straight-ring"}; }
+std::vector<SceneCategory> gap_categories() {
+  return twelve_scene_categories({"gaps-curved", "gaps-straight-curve", "gaps-straight-ring"},
+                                 [](const std::string& name, int k) { return gap_scene(name, k); },
+                                 [](DetectOptions& o) { o.element_.bridge_gaps_ = false; });
+}
 
 GeneratedScene gap_scene(const std::string& category, int seed, std::uint64_t order_seed) {
   static const std::vector<Encoding> kEncodings = {Encoding::kShapes, Encoding::kPaths, Encoding::kSubpaths,
@@ -217,37 +243,6 @@ GeneratedScene gap_scene(const std::string& category, int seed, std::uint64_t or
   const std::string name = kStraight[std::size_t(seed) % kStraight.size()];
   const std::string layout = category == "gaps-straight-ring" ? "ring" : "curve";
   return layout_scene(category, layout, name, rng, encoding, reshape, &order);
-}
-
-CategoryResult evaluate(const std::function<GeneratedScene(int)>& make, const DetectOptions& options, int scenes) {
-  CategoryResult r;
-  for (int s = 0; s < scenes; ++s) {
-    const GeneratedScene g = make(s);
-    const Detection d = run_detect(g.svg(), options);
-    const ArrangementScore a = score_arrangements(g, d);
-    const SymmetryScore y = score_symmetries(g, d);
-    ++r.scenes_;
-    r.truth_ += a.truth_;
-    r.recovered_ += a.recovered_;
-    r.false_ += a.false_;
-    for (int k = 0; k < 4; ++k) {
-      r.symmetry_truth_ += y.truth_[k];
-      r.symmetry_recalled_ += y.recalled_[k];
-    }
-  }
-  return r;
-}
-
-std::string table_row(const std::string& category, const CategoryResult& on, const CategoryResult& off) {
-  char line[256];
-  auto part = [](const CategoryResult& r) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "%3d/%-3d %5.1f%%  sym %2d/%-2d %5.1f%%  false %2d", r.recovered_, r.truth_,
-                  100.0 * r.recall(), r.symmetry_recalled_, r.symmetry_truth_, 100.0 * r.symmetry_recall(), r.false_);
-    return std::string(buf);
-  };
-  std::snprintf(line, sizeof line, "%-20s on: %s | off: %s", category.c_str(), part(on).c_str(), part(off).c_str());
-  return line;
 }
 
 }  // namespace vecsym::testing

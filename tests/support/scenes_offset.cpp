@@ -92,47 +92,55 @@ TruthElement group_truth(const Motif& a, const Affine& ta, const Motif& b, const
 }
 
 const std::vector<SceneCategory>& offset_categories() {
+  auto offset_on = [](DetectOptions& o) { o.arrangement_.offset_paths_ = true; };
+  auto offset_off = [](DetectOptions& o) { o.arrangement_.offset_paths_ = false; };
+  auto glide_off = [](DetectOptions& o) { o.arrangement_.glide_ = false; };
+  auto hierarchy_off = [](DetectOptions& o) { o.arrangement_.hierarchy_ = false; };
   static const std::vector<SceneCategory> kCategories = {
-      {"offset-curve",
-       [](GeneratedScene& g, Rng& r, Encoding e) { place_tees(g, r, e, "offset-curve", bending_curve(r), false, r.uniform(95, 115)); },
-       [](DetectOptions& o) { o.arrangement_.offset_paths_ = true; },
-       [](DetectOptions& o) { o.arrangement_.offset_paths_ = false; }},
-      {"offset-ring",
-       [](GeneratedScene& g, Rng& r, Encoding e) {
-         place_tees(g, r, e, "offset-ring", circle_curve(Point(500, 500), r.uniform(200, 260), r.uniform(0, 2 * kPi)),
-                    true, r.uniform(95, 115));
-       },
-       [](DetectOptions& o) { o.arrangement_.offset_paths_ = true; },
-       [](DetectOptions& o) { o.arrangement_.offset_paths_ = false; }},
-      {"glide-curve",
-       [](GeneratedScene& g, Rng& r, Encoding e) {
-         const GuideCurve stem = s_curve(Point(150, 500), 720, r.uniform(60, 110), r.uniform(-0.5, 0.5));
-         if (r.integer(0, 1)) g.add_path(stem.as_path());  // with and without the stem drawn
-         place_alternating(g, r, e, "glide-curve", stem, r.integer(8, 11), false);
-       },
-       {}, [](DetectOptions& o) { o.arrangement_.glide_ = false; }},
-      {"glide-ring",
-       [](GeneratedScene& g, Rng& r, Encoding e) {
-         const int n = 2 * r.integer(5, 7);
-         place_alternating(g, r, e, "glide-ring",
-                           circle_curve(Point(500, 500), std::max(180.0, n * 62.0 / (2 * kPi)), r.uniform(0, 2 * kPi)), n,
-                           true);
-       },
-       {}, [](DetectOptions& o) { o.arrangement_.glide_ = false; }},
-      {"hierarchy-curve",
-       [](GeneratedScene& g, Rng& r, Encoding e) {
-         place_groups(g, r, e, "hierarchy-curve", s_curve(Point(120, 500), 780, r.uniform(60, 120), r.uniform(-0.5, 0.5)),
-                      5, false);
-       },
-       {}, [](DetectOptions& o) { o.arrangement_.hierarchy_ = false; }},
-      {"hierarchy-ring",
-       [](GeneratedScene& g, Rng& r, Encoding e) {
-         const int n = r.integer(6, 9);
-         place_groups(g, r, e, "hierarchy-ring",
-                      circle_curve(Point(500, 500), std::max(220.0, n * 135.0 / (2 * kPi)), r.uniform(0, 2 * kPi)), n,
-                      true);
-       },
-       {}, [](DetectOptions& o) { o.arrangement_.hierarchy_ = false; }},
+      placed_category(
+          "offset-curve",
+          [](GeneratedScene& g, Rng& r, Encoding e) { place_tees(g, r, e, "offset-curve", bending_curve(r), false, r.uniform(95, 115)); },
+          offset_on, offset_off),
+      placed_category(
+          "offset-ring",
+          [](GeneratedScene& g, Rng& r, Encoding e) {
+            place_tees(g, r, e, "offset-ring", circle_curve(Point(500, 500), r.uniform(200, 260), r.uniform(0, 2 * kPi)),
+                       true, r.uniform(95, 115));
+          },
+          offset_on, offset_off),
+      placed_category(
+          "glide-curve",
+          [](GeneratedScene& g, Rng& r, Encoding e) {
+            const GuideCurve stem = s_curve(Point(150, 500), 720, r.uniform(60, 110), r.uniform(-0.5, 0.5));
+            if (r.integer(0, 1)) g.add_path(stem.as_path());  // with and without the stem drawn
+            place_alternating(g, r, e, "glide-curve", stem, r.integer(8, 11), false);
+          },
+          {}, glide_off),
+      placed_category(
+          "glide-ring",
+          [](GeneratedScene& g, Rng& r, Encoding e) {
+            const int n = 2 * r.integer(5, 7);
+            place_alternating(g, r, e, "glide-ring",
+                              circle_curve(Point(500, 500), std::max(180.0, n * 62.0 / (2 * kPi)), r.uniform(0, 2 * kPi)),
+                              n, true);
+          },
+          {}, glide_off),
+      placed_category(
+          "hierarchy-curve",
+          [](GeneratedScene& g, Rng& r, Encoding e) {
+            place_groups(g, r, e, "hierarchy-curve",
+                         s_curve(Point(120, 500), 780, r.uniform(60, 120), r.uniform(-0.5, 0.5)), 5, false);
+          },
+          {}, hierarchy_off),
+      placed_category(
+          "hierarchy-ring",
+          [](GeneratedScene& g, Rng& r, Encoding e) {
+            const int n = r.integer(6, 9);
+            place_groups(g, r, e, "hierarchy-ring",
+                         circle_curve(Point(500, 500), std::max(220.0, n * 135.0 / (2 * kPi)), r.uniform(0, 2 * kPi)),
+                         n, true);
+          },
+          {}, hierarchy_off),
   };
   return kCategories;
 }
