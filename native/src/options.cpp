@@ -14,6 +14,9 @@ void visit_all(Options& o, Visit&& v) {
                &o.unwarping_});
   v(OptionInfo{"unwarp-band", "half width of the straightened band, in element sizes",
                &o.unwarp_.band_});
+  v(OptionInfo{"unwarp-redetect",
+               "un-warping samples and matches the straightened band again instead of carrying the elements found (slow)",
+               &o.unwarp_.redetect_});
   v(OptionInfo{"time-limit", "seconds one detection may take before it stops early (0: no limit)",
                &o.time_limit_});
   v(OptionInfo{"reflection", "look for mirror symmetries", &o.match_.reflection_});

@@ -88,7 +88,7 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
       }
     }
   const Point n = s_.normal(i) * t.withoutTranslation();
-  const double nlen = Geom::L2(n);
+  const double nlen = std::sqrt(Geom::dot(n, n));
   constexpr double kCos30 = 0.8660254037844386;
   // The curve passing closest wins, not the nearest sample: between two samples of a short
   // stroke the image can lie nearer a sample of another curve. Candidates stop at a foot this
@@ -110,8 +110,8 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
       const double e2 = Geom::dot(g - q, g - q);
       if (e2 < best2) {
         best2 = e2;
-        const double chord = Geom::L2(b - a);
-        offset = chord > 0 ? k * chord * Geom::L2(g - a) / chord : 0.0;
+        const double chord2 = Geom::dot(b - a, b - a);
+        offset = chord2 > 0 ? k * std::sqrt(Geom::dot(g - a, g - a)) : 0.0;
       }
     }
     Point f = s_.point(j);

@@ -221,6 +221,15 @@ void push_sample(Samples& out, const LocalFrame& f, Point normal, double arclen,
   out.weight_.push_back(weight);
   out.arclen_.push_back(arclen);
   out.turn_.push_back(turn);
+  // Tangent = −rot90(normal) (normal is left of the tangent). Corner samples carry the bisector
+  // normal; their one-sided tangents are the bisector turned by ∓turn/2 (incoming / outgoing).
+  const Point tangent = -Geom::rot90(normal);
+  const Point in = (flags & kCornerFlag) ? tangent * Geom::Rotate(-0.5 * turn) : tangent;
+  const Point outgoing = (flags & kCornerFlag) ? tangent * Geom::Rotate(0.5 * turn) : tangent;
+  out.in_x_.push_back(in[Geom::X]);
+  out.in_y_.push_back(in[Geom::Y]);
+  out.out_x_.push_back(outgoing[Geom::X]);
+  out.out_y_.push_back(outgoing[Geom::Y]);
   out.flags_.push_back(flags);
   out.run_.push_back(run);
 }
@@ -389,10 +398,9 @@ bool Samples::point_along(std::size_t i, double offset, Point& out) const {
     return true;
   }
   const double u = (target - s0) / h;
-  // Tangent = −rot90(normal) (normal is left of the tangent). Corner samples carry the bisector
-  // normal; their one-sided tangents are the bisector turned by ∓turn/2 (incoming / outgoing), so
-  // the piece after a corner starts with the outgoing and the piece before one ends with the
-  // incoming tangent. Cusps (turning back) have no usable bisector: interpolate linearly there.
+  // The piece after a corner starts with its outgoing and the piece before one ends with its
+  // incoming tangent (tangent_out, tangent_in). Cusps (turning back) have no usable bisector:
+  // interpolate linearly there.
   constexpr double kCusp = 170.0 * kDegree;
   const bool cusp = ((flags_[a] & kCornerFlag) && std::abs(turn_[a]) > kCusp) ||
                     ((flags_[b] & kCornerFlag) && std::abs(turn_[b]) > kCusp);
@@ -400,11 +408,7 @@ bool Samples::point_along(std::size_t i, double offset, Point& out) const {
     out = point(a) * (1 - u) + point(b) * u;
     return true;
   }
-  Point t0 = -Geom::rot90(normal(a)), t1 = -Geom::rot90(normal(b));
-  if (flags_[a] & kCornerFlag) t0 = t0 * Geom::Rotate(0.5 * turn_[a]);
-  if (flags_[b] & kCornerFlag) t1 = t1 * Geom::Rotate(-0.5 * turn_[b]);
-  t0 *= h;
-  t1 *= h;
+  const Point t0 = tangent_out(a) * h, t1 = tangent_in(b) * h;
   const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u;
   const double h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
   out = point(a) * h00 + t0 * h10 + point(b) * h01 + t1 * h11;

@@ -547,9 +547,11 @@ class Detector {
         if (!keep[order[b]]) continue;
         const Candidate& k = in[order[b]];
         double agree = 0.0, total = 0.0;
+        const double near2 = 4 * tight_ * tight_;  // (2 · tight)², squared: no square roots here
         for (std::uint32_t i : c.a_) {
           total += s_.weight_[i];
-          if (Geom::L2(s_.point(i) * c.transform_ - s_.point(i) * k.transform_) < 2 * tight_) agree += s_.weight_[i];
+          const Point d = s_.point(i) * c.transform_ - s_.point(i) * k.transform_;
+          if (Geom::dot(d, d) < near2) agree += s_.weight_[i];
         }
         if (total > 0 && agree >= 0.8 * total) keep[order[a]] = 0;
       }

@@ -30,8 +30,9 @@ TransformFit fit_similarity(std::span<const Point> from, std::span<const Point> 
     b += w(k) * (p[Geom::X] * q[Geom::Y] - p[Geom::Y] * q[Geom::X]);
     norm += w(k) * Geom::dot(p, p);
   }
-  const double theta = (a == 0 && b == 0) ? 0.0 : std::atan2(b, a);
-  const double c = std::cos(theta), s = std::sin(theta);
+  // The rotation θ = atan2(b, a), as its cosine and sine (no trigonometry in the hot loop).
+  const double r = std::sqrt(a * a + b * b);
+  const double c = r > 0 ? a / r : 1.0, s = r > 0 ? b / r : 0.0;
   double scale = 1.0;
   if (with_scale) {
     if (norm <= 0) return fit;
@@ -46,17 +47,19 @@ TransformFit fit_similarity(std::span<const Point> from, std::span<const Point> 
   const Point t = cq - rc;
   fit.transform_ = Affine(l0, l1, l2, l3, t[Geom::X], t[Geom::Y]);
   fit.scale_ = scale;
-  fit.angle_ = theta;
+  fit.angle_ = std::atan2(s, c);
   // The map written out (as Point * Affine computes it) rather than through lib2geom's
   // out-of-line operator: this loop runs for every phase of every match refinement (§4.3).
-  double sq = 0.0;
+  double sq = 0.0, max2 = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const Point p = from[k];
-    const double e = std::hypot(l0 * p[Geom::X] + l2 * p[Geom::Y] + t[Geom::X] - to[k][Geom::X],
-                                l1 * p[Geom::X] + l3 * p[Geom::Y] + t[Geom::Y] - to[k][Geom::Y]);
-    sq += w(k) * e * e;
-    fit.max_error_ = std::max(fit.max_error_, e);
+    const double ex = l0 * p[Geom::X] + l2 * p[Geom::Y] + t[Geom::X] - to[k][Geom::X];
+    const double ey = l1 * p[Geom::X] + l3 * p[Geom::Y] + t[Geom::Y] - to[k][Geom::Y];
+    const double e2 = ex * ex + ey * ey;
+    sq += w(k) * e2;
+    max2 = std::max(max2, e2);
   }
+  fit.max_error_ = std::sqrt(max2);
   fit.rms_ = std::sqrt(sq / wsum);
   fit.ok_ = norm > 0;
   return fit;

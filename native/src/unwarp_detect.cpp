@@ -75,11 +75,13 @@ Affine carried_by(const PathFrame& frame, Point flat) {
 /// place along the tangent its normals tilt by that offset times the curvature, which shifts a
 /// row one or two element sizes away by tens of percent of its spacing. When the art draws the
 /// curve, §4.8 straightens along it.
-std::optional<Geom::Path> drawn_path(const Scene& scene, const std::vector<Point>& centroids, double path_length,
-                                     double reach, double step) {
+template <class Excluded>
+std::optional<Geom::Path> drawn_path(const Scene& scene, const Excluded& excluded, const std::vector<Point>& centroids,
+                                     double path_length, double reach, double step) {
   std::optional<Geom::Path> best;
   double best_rms = INFINITY;
   for (const SceneCurve& c : scene.curves_) {
+    if (excluded(c)) continue;
     Geom::OptRect box = c.path_.boundsFast();
     if (!box) continue;
     box->expandBy(reach);
@@ -103,6 +105,37 @@ std::optional<Geom::Path> drawn_path(const Scene& scene, const std::vector<Point
   return best;
 }
 
+/// The document's elements, carried into the straightened space of `frame` (§4.8 without
+/// re-detection, UnwarpOptions::redetect_ off). An element is carried when it is not excluded,
+/// its centroid lies in the band and it is at most `rigid_extent` across: it moves rigidly, its
+/// centroid to (s, d) and its orientation along the tangent at s, as unwarp_scene() moves its
+/// curves. Rigid moves keep every shape, so these are the elements that re-detection in the
+/// band finds among rigidly carried curves, the only ones whose findings map back. Indices stay
+/// those of the document; classes list only the carried elements.
+Elements carried_elements(const Elements& doc, const std::vector<bool>& excluded, const PathFrame& frame,
+                          double band, double rigid_extent) {
+  Elements flat = doc;
+  for (ElementClass& c : flat.classes_) c.elements_.clear();
+  for (std::size_t i = 0; i < doc.elements_.size(); ++i) {
+    const Element& e = doc.elements_[i];
+    if (excluded[i] || element_size(e) > rigid_extent) continue;
+    const Point q = frame.to_straight(e.centroid_);
+    if (!(std::abs(q.y()) <= band && q.x() >= -band && q.x() <= frame.length() + band)) continue;
+    const Affine carried = carried_by(frame, q);
+    Element& f = flat.elements_[i];
+    f.centroid_ = q;
+    f.from_prototype_ = e.from_prototype_ * carried;
+    f.frame_ = frame_from_affine(f.from_prototype_);
+    f.normal_sum_ = e.normal_sum_ * carried.withoutTranslation();
+    Geom::Rect box(e.bbox_.corner(0) * carried, e.bbox_.corner(2) * carried);
+    box.expandTo(e.bbox_.corner(1) * carried);
+    box.expandTo(e.bbox_.corner(3) * carried);
+    f.bbox_ = box;
+    flat.classes_[e.class_].elements_.push_back(i);
+  }
+  return flat;
+}
+
 }  // namespace
 
 void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline& deadline) {
@@ -124,9 +157,9 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
     for (std::size_t e : base.elements_) size += element_size(d.elements_.elements_[e]);
     size /= static_cast<double>(base.elements_.size());
     const double band = options.unwarp_.band_ * size;
+    const double rigid_extent = options.unwarp_.rigid_ * size;
     const double step = std::max(d.samples_.spacing_ * options.unwarp_.resolution_, 1e-9 * scene.size_);
     // The band without the arrangement's own curves: they would only be found again.
-    Scene source = scene;
     SourceKey own;
     std::vector<Point> centroids;
     for (std::size_t e : base.elements_) {
@@ -134,40 +167,67 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
       centroids.push_back(el.centroid_);
       if (el.whole_subpaths_) for (const auto& k : key_of(el)) own.insert(k);
     }
-    source.curves_.erase(std::remove_if(source.curves_.begin(), source.curves_.end(),
-                                        [&](const SceneCurve& c) { return own.count({c.node_, c.subpath_}) > 0; }),
-                         source.curves_.end());
+    auto is_own = [&](const SceneCurve& c) { return own.count({c.node_, c.subpath_}) > 0; };
     const PathFrame centroid_frame(base.path_, step);
-    const std::optional<Geom::Path> drawn = drawn_path(source, centroids, centroid_frame.length(), kOnCurve * size, step);
+    const std::optional<Geom::Path> drawn =
+        drawn_path(scene, is_own, centroids, centroid_frame.length(), kOnCurve * size, step);
     const PathFrame frame = drawn ? PathFrame(*drawn, step) : centroid_frame;
-    Scene flat = unwarp_scene(source, frame, band, step, options.unwarp_.rigid_ * size);
-    if (flat.curves_.empty()) continue;
 
-    const Samples samples = sample(flat, options.sample_);
-    const std::vector<Match> matches = match(samples, options.match_);
-    const std::vector<Symmetry> symmetries = detect_symmetries(flat, samples, matches, options.symmetry_);
-    const Elements elements = find_elements_across_gaps(flat, samples, matches, symmetries, options);
+    // What the straightened space holds: the document's elements carried rigidly, or (redetect_)
+    // the elements found again on the straightened curves.
+    Elements elements;
+    std::vector<std::optional<std::size_t>> doc_of;  // straightened element -> document element
+    if (options.unwarp_.redetect_) {
+      Scene source = scene;
+      source.curves_.erase(std::remove_if(source.curves_.begin(), source.curves_.end(), is_own), source.curves_.end());
+      const Scene flat = unwarp_scene(source, frame, band, step, rigid_extent);
+      if (flat.curves_.empty()) continue;
+      const Samples samples = sample(flat, options.sample_);
+      const std::vector<Match> matches = match(samples, options.match_);
+      const std::vector<Symmetry> symmetries = detect_symmetries(flat, samples, matches, options.symmetry_);
+      elements = find_elements_across_gaps(flat, samples, matches, symmetries, options);
+      for (const Element& ue : elements.elements_) {
+        // Elements made of curves the straightening bent are not the document's.
+        const SourceKey key = key_of(ue);
+        if (!carried_rigidly(scene, key, rigid_extent)) {
+          doc_of.push_back(std::nullopt);
+          continue;
+        }
+        const auto it = known.find(key);
+        doc_of.push_back(it != known.end() ? std::optional<std::size_t>(it->second) : std::nullopt);
+      }
+    } else {
+      std::vector<bool> excluded(d.elements_.elements_.size(), false);
+      for (std::size_t i = 0; i < excluded.size(); ++i) {
+        const SourceKey key = key_of(d.elements_.elements_[i]);
+        excluded[i] = std::any_of(key.begin(), key.end(), [&](const auto& k) { return own.count(k) > 0; });
+      }
+      for (std::size_t e : base.elements_) excluded[e] = true;
+      elements = carried_elements(d.elements_, excluded, frame, band, rigid_extent);
+      for (std::size_t i = 0; i < elements.elements_.size(); ++i) doc_of.push_back(i);
+    }
     std::vector<Arrangement> found = find_arrangements(elements, options.arrangement_, scene.size_);
 
     std::map<std::size_t, std::size_t> class_map;  // straightened class -> document class
     std::map<std::size_t, Affine> prototype_flat;    // document class -> M_first · F(first)⁻¹
     for (Arrangement& f : found) {
       if (f.unwarped_) continue;
+      const bool bent = std::any_of(f.elements_.begin(), f.elements_.end(), [&](std::size_t fe) {
+        return options.unwarp_.redetect_ && !carried_rigidly(scene, key_of(elements.elements_[fe]), rigid_extent);
+      });
+      if (bent) continue;
       // Carry the elements back.
       std::vector<std::size_t> doc_elements;
       bool all_known = true;
-      const bool bent = std::any_of(f.elements_.begin(), f.elements_.end(), [&](std::size_t fe) {
-        return !carried_rigidly(scene, key_of(elements.elements_[fe]), options.unwarp_.rigid_ * size);
-      });
-      if (bent) continue;
       for (std::size_t fe : f.elements_) {
-        const Element& ue = elements.elements_[fe];
-        SourceKey key = key_of(ue);
-        auto it = known.find(key);
-        if (it != known.end()) {
-          doc_elements.push_back(it->second);
+        if (!doc_of[fe])  // found again by an earlier arrangement of this path
+          if (auto it = known.find(key_of(elements.elements_[fe])); it != known.end()) doc_of[fe] = it->second;
+        if (doc_of[fe]) {
+          doc_elements.push_back(*doc_of[fe]);
           continue;
         }
+        const Element& ue = elements.elements_[fe];
+        const SourceKey key = key_of(ue);
         all_known = false;
         Element e = ue;
         e.centroid_ = frame.to_plane(ue.centroid_);

@@ -54,8 +54,9 @@ struct Detection {
 Detection detect(const Document& document, const DetectOptions& options = {});
 
 /// Paper §4.8, the last stage: for each arrangement found so far, straighten the band around
-/// its path, run sampling, matching, symmetries, elements and arrangements there, and append
-/// what is new (mapped back into the document) to `detection` with `unwarped_ = true`.
+/// its path, detect arrangements there among the elements carried into it (or, with
+/// UnwarpOptions::redetect_, run sampling, matching, symmetries and elements there again), and
+/// append what is new (mapped back into the document) to `detection` with `unwarped_ = true`.
 /// Stops before the next path once `deadline` has passed (then stopped_at_ = "unwarp").
 void detect_unwarped(Detection& detection, const DetectOptions& options, const Deadline& deadline = {});
 

@@ -39,6 +39,10 @@ struct Samples {
   /// so that congruent shapes get congruent samples whichever node their path data starts at.
   std::vector<double> arclen_;
   std::vector<double> turn_;         ///< turning angle at a corner (radians, signed); 0 elsewhere
+  /// One-sided unit tangents, before (in) and after (out) the sample: at a corner the bisector
+  /// tangent turned by ∓turn/2, elsewhere both −rot90(normal). The Hermite pieces of
+  /// point_along() start and end with them.
+  std::vector<double> in_x_, in_y_, out_x_, out_y_;
   std::vector<std::uint8_t> flags_;  ///< SampleFlag bits
   std::vector<std::uint32_t> run_;   ///< index into runs_
   std::vector<SampleRun> runs_;
@@ -48,6 +52,8 @@ struct Samples {
   std::size_t size() const { return x_.size(); }
   Point point(std::size_t i) const { return {x_[i], y_[i]}; }
   Point normal(std::size_t i) const { return {nx_[i], ny_[i]}; }
+  Point tangent_in(std::size_t i) const { return {in_x_[i], in_y_[i]}; }
+  Point tangent_out(std::size_t i) const { return {out_x_[i], out_y_[i]}; }
   /// Neighbour k steps along the run of sample i (wrapping on closed runs); -1 when off the end.
   long neighbour(std::size_t i, long k) const;
   /// Position on the run of sample i at arc distance `offset` from it (negative: backwards),

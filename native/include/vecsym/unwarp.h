@@ -49,6 +49,13 @@ struct UnwarpOptions {
   /// Dense-point spacing used to carry curves into straightened space, as a fraction of the
   /// sample spacing (default 1/3).
   double resolution_ = 1.0 / 3.0;
+  /// Sample, match and find symmetries and elements again on the straightened curves of the band,
+  /// the paper's procedure to the letter (default false). Off, the document's elements that lie
+  /// in the band are carried into straightened space rigidly and arrangements are detected among
+  /// them: a rigid move keeps every shape, so these are the elements re-detection finds on the
+  /// rigidly carried curves, the only findings that map back into the document; and the
+  /// re-detection per path was most of the detection time (issue 7).
+  bool redetect_ = false;
 };
 
 /// The curves of `scene` in the band of half width `band` around the path, carried into the
