@@ -137,11 +137,26 @@ class Detector {
     constexpr SymmetryType kTypes[] = {SymmetryType::kReflection, SymmetryType::kRotation,
                                        SymmetryType::kTranslation, SymmetryType::kScaling};
     std::vector<std::vector<Candidate>> per_type(std::size(kTypes));
+    parallel_for(per_type.size(), threads_, [&](std::size_t k) { per_type[k] = cluster(kTypes[k]); });
+    // Verification, the bulk of the work, is independent per mode: all modes of all spaces are
+    // shared out among the threads, each keeps its slot, and the spaces keep their order.
+    std::vector<std::pair<std::size_t, std::size_t>> modes;  // (space, mode)
+    for (std::size_t k = 0; k < per_type.size(); ++k)
+      for (std::size_t m = 0; m < per_type[k].size(); ++m) modes.push_back({k, m});
+    std::vector<char> passed(modes.size(), 0);
+    parallel_for(modes.size(), threads_, [&](std::size_t k) {
+      Marks marks(s_.size());
+      passed[k] = verify(per_type[modes[k].first][modes[k].second], marks);
+    });
+    for (std::size_t k = 0; k < per_type.size(); ++k) {
+      std::vector<Candidate> kept;
+      for (std::size_t m = 0; m < modes.size(); ++m)
+        if (modes[m].first == k && passed[m]) kept.push_back(std::move(per_type[k][modes[m].second]));
+      per_type[k] = std::move(kept);
+    }
     parallel_for(per_type.size(), threads_, [&](std::size_t k) {
       const SymmetryType type = kTypes[k];
-      Marks marks(s_.size());
-      std::vector<Candidate> found = cluster(type, marks);
-      found = deduplicate(std::move(found));
+      std::vector<Candidate> found = deduplicate(std::move(per_type[k]));
       if (type == SymmetryType::kRotation) found = merge_rotations(std::move(found));
       if (type == SymmetryType::kTranslation) found = merge_translations(std::move(found));
       per_type[k] = std::move(found);
@@ -222,8 +237,9 @@ class Detector {
     std::uint32_t generation_ = 0;
   };
 
-  /// Points of one transformation space (in bandwidth units) with seam twins; mean-shift; verify.
-  std::vector<Candidate> cluster(SymmetryType type, Marks& marks) const {
+  /// Points of one transformation space (in bandwidth units) with seam twins; mean-shift: the
+  /// modes, to be verified.
+  std::vector<Candidate> cluster(SymmetryType type) const {
     const double bp = o_.bandwidth_position_ * size_, ba = o_.bandwidth_angle_,
                  bl = o_.bandwidth_log_scale_;
     std::vector<double> pts;
@@ -302,7 +318,7 @@ class Detector {
       Candidate cand;
       cand.params_ = p;
       cand.seeds_ = std::move(seeds);
-      if (verify(cand, marks)) out.push_back(std::move(cand));
+      out.push_back(std::move(cand));
     }
     return out;
   }
