@@ -47,9 +47,8 @@ TEST_CASE("unwarp detect: findings in straightened space are flagged and mapped 
 TEST_CASE("unwarp detect: re-detection in the band finds the Fig. 9 row too", "[unwarp]") {
   // UnwarpOptions::redetect_: sampling, matching, symmetries and elements again on the
   // straightened curves (the paper's procedure to the letter) instead of carrying the elements.
-  DetectOptions options;
-  options.unwarp_.redetect_ = true;
-  const GeneratedScene g = secondary_row(0);
-  const CategoryResult redetected = evaluate([&](int) { return g; }, options, 1);
+  SceneCategory one = fig9_category();
+  one.scenes_ = 1;
+  const CategoryTally redetected = run_category(one, [](DetectOptions& o) { o.unwarp_.redetect_ = true; });
   CHECK(redetected.recovered_ == 1);
 }
