@@ -3,6 +3,7 @@
 // back to the original samples.
 #include "vecsym/gaps.h"
 
+#include "parallel.h"
 #include "rtree.h"
 
 #include <algorithm>
@@ -285,7 +286,7 @@ Elements find_elements_across_gaps(const Scene& scene, const Samples& samples, c
   if (bridges.empty()) return find_elements(scene, samples, matches, symmetries, eo);
   const JoinedScene joined = join_gaps(scene, samples, bridges);
   const Samples js = sample(joined.scene_, options.sample_);
-  const std::vector<Match> jm = match(js, options.match_);
+  const std::vector<Match> jm = match(js, options.match_, effective_threads(options.threads_));
   Elements out = find_elements(joined.scene_, js, jm, symmetries, eo);
   restore(out, joined, js, scene, samples);
   return out;
