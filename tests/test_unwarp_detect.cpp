@@ -9,25 +9,10 @@
 using namespace vecsym;
 using namespace vecsym::testing;
 
-namespace {
-
-constexpr int kScenes = 10;
-
-/// The Fig. 9 scene scored on its secondary row only.
-GeneratedScene secondary_row(int s) {
-  GeneratedScene g = fig9_scene(std::uint64_t(100 + s));
-  g.arrangements_ = {g.arrangements_[1]};
-  return g;
-}
-
-}  // namespace
-
 TEST_CASE("unwarp detect: the Fig. 9 row appears only after straightening", "[evaluation]") {
-  DetectOptions on, off;
-  off.unwarping_ = false;
-  const CategoryResult with = evaluate(secondary_row, on, kScenes);
-  const CategoryResult without = evaluate(secondary_row, off, kScenes);
-  std::printf("%s\n", table_row("fig9 (unwarp)", with, without).c_str());
+  const ComparisonRow row = compare({fig9_category()}, {}).front();
+  const CategoryTally &with = row.on_, &without = row.off_;
+  std::printf("%s\n", comparison_line(row).c_str());
   INFO("secondary rows recovered with un-warping " << with.recovered_ << "/" << with.truth_ << ", without "
                                                    << without.recovered_);
   CHECK(with.recall() >= 0.85);
@@ -57,4 +42,13 @@ TEST_CASE("unwarp detect: findings in straightened space are flagged and mapped 
     }
   }
   CHECK(flagged >= 1);
+}
+
+TEST_CASE("unwarp detect: re-detection in the band finds the Fig. 9 row too", "[unwarp]") {
+  // UnwarpOptions::redetect_: sampling, matching, symmetries and elements again on the
+  // straightened curves (the paper's procedure to the letter) instead of carrying the elements.
+  SceneCategory one = fig9_category();
+  one.scenes_ = 1;
+  const CategoryTally redetected = run_category(one, [](DetectOptions& o) { o.unwarp_.redetect_ = true; });
+  CHECK(redetected.recovered_ == 1);
 }

@@ -14,6 +14,9 @@ void visit_all(Options& o, Visit&& v) {
                &o.unwarping_});
   v(OptionInfo{"unwarp-band", "half width of the straightened band, in element sizes",
                &o.unwarp_.band_});
+  v(OptionInfo{"unwarp-redetect",
+               "un-warping samples and matches the straightened band again instead of carrying the elements found (slow)",
+               &o.unwarp_.redetect_});
   v(OptionInfo{"time-limit", "seconds one detection may take before it stops early (0: no limit)",
                &o.time_limit_});
   v(OptionInfo{"reflection", "look for mirror symmetries", &o.match_.reflection_});
@@ -79,7 +82,7 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"element-min-fraction", "an element holds more than this fraction of its sequence (paper: 1/3)",
                &o.element_.min_fraction_});
   v(OptionInfo{"element-min-length", "shortest element, fraction of scene size", &o.element_.min_length_});
-  v(OptionInfo{"bridge-gaps", "treat open ends across short gaps as continuous for elements (paper §5-6)",
+  v(OptionInfo{"bridge-gaps", "treat open ends across short gaps as continuous for elements and symmetry patches (paper §5-6)",
                &o.element_.bridge_gaps_});
   v(OptionInfo{"gap-distance", "longest gap bridged, fraction of scene size",
                &o.element_.gap_distance_});

@@ -121,13 +121,14 @@ struct Candidate {
 class Detector {
  public:
   Detector(const Scene& scene, const Samples& samples, const std::vector<Match>& matches,
-           const SymmetryOptions& options, int threads)
+           const SymmetryOptions& options, int threads,
+           const std::vector<std::pair<std::size_t, std::size_t>>& outlines)
       : scene_(scene), s_(samples), matches_(matches), o_(options), index_(samples), threads_(threads) {
     size_ = samples.scale_.scene_size_ > 0 ? samples.scale_.scene_size_ : 1.0;
     eps_ = o_.distance_tolerance_ * size_;
     tight_ = std::min(eps_, o_.verify_tolerance_ * size_);
     ref_ = scene.bbox_ ? scene.bbox_->midpoint() : Point(0, 0);
-    group_shapes();
+    group_shapes(outlines);
     shape_length_.assign(scene.curves_.size(), 0.0);
     for (const SampleRun& run : samples.runs_) shape_length_[shape_[run.curve_]] += run.length_;
   }
@@ -137,11 +138,26 @@ class Detector {
     constexpr SymmetryType kTypes[] = {SymmetryType::kReflection, SymmetryType::kRotation,
                                        SymmetryType::kTranslation, SymmetryType::kScaling};
     std::vector<std::vector<Candidate>> per_type(std::size(kTypes));
+    parallel_for(per_type.size(), threads_, [&](std::size_t k) { per_type[k] = cluster(kTypes[k]); });
+    // Verification, the bulk of the work, is independent per mode: all modes of all spaces are
+    // shared out among the threads, each keeps its slot, and the spaces keep their order.
+    std::vector<std::pair<std::size_t, std::size_t>> modes;  // (space, mode)
+    for (std::size_t k = 0; k < per_type.size(); ++k)
+      for (std::size_t m = 0; m < per_type[k].size(); ++m) modes.push_back({k, m});
+    std::vector<char> passed(modes.size(), 0);
+    parallel_for(modes.size(), threads_, [&](std::size_t k) {
+      Marks marks(s_.size());
+      passed[k] = verify(per_type[modes[k].first][modes[k].second], marks);
+    });
+    for (std::size_t k = 0; k < per_type.size(); ++k) {
+      std::vector<Candidate> kept;
+      for (std::size_t m = 0; m < modes.size(); ++m)
+        if (modes[m].first == k && passed[m]) kept.push_back(std::move(per_type[k][modes[m].second]));
+      per_type[k] = std::move(kept);
+    }
     parallel_for(per_type.size(), threads_, [&](std::size_t k) {
       const SymmetryType type = kTypes[k];
-      Marks marks(s_.size());
-      std::vector<Candidate> found = cluster(type, marks);
-      found = deduplicate(std::move(found));
+      std::vector<Candidate> found = deduplicate(std::move(per_type[k]));
       if (type == SymmetryType::kRotation) found = merge_rotations(std::move(found));
       if (type == SymmetryType::kTranslation) found = merge_translations(std::move(found));
       per_type[k] = std::move(found);
@@ -169,7 +185,11 @@ class Detector {
   /// Shapes: the subpaths of one node whose bounding boxes overlap (transitively, boxes grown by
   /// d_ε). A leaf's outline and vein are one shape; instances written as subpaths of one path
   /// lie apart and are separate shapes. Sweep over boxes sorted by x per node (near-linear).
-  void group_shapes() {
+  /// Motifs, for patch growing: the shapes joined by `outlines`, the pieces of an outline drawn
+  /// across gaps (§5, §6) in whatever nodes they were written. A patch that reaches one piece
+  /// tries them all; scores still count each piece as its shape (a bridge between two curves
+  /// that only touch end to end does not make them one shape).
+  void group_shapes(const std::vector<std::pair<std::size_t, std::size_t>>& outlines) {
     const std::size_t n = scene_.curves_.size();
     shape_.resize(n);
     std::iota(shape_.begin(), shape_.end(), std::size_t{0});
@@ -207,14 +227,26 @@ class Detector {
       active.push_back(c);
     }
     for (std::size_t c = 0; c < n; ++c) shape_[c] = find(c);
+    motif_ = shape_;
+    auto motif_of = [&](std::size_t c) {
+      while (motif_[c] != c) c = motif_[c] = motif_[motif_[c]];
+      return c;
+    };
+    for (const auto& [a, b] : outlines) {
+      if (a >= n || b >= n) continue;
+      const std::size_t ra = motif_of(a), rb = motif_of(b);
+      if (ra != rb) motif_[std::max(ra, rb)] = std::min(ra, rb);
+    }
+    for (std::size_t c = 0; c < n; ++c) motif_[c] = motif_of(c);
     curve_run_.assign(n, -1);
     for (std::size_t r = 0; r < s_.runs_.size(); ++r) curve_run_[s_.runs_[r].curve_] = long(r);
-    shape_curves_.assign(n, {});
+    motif_curves_.assign(n, {});
     for (std::size_t c = 0; c < n; ++c)
-      if (curve_run_[c] >= 0) shape_curves_[shape_[c]].push_back(c);
+      if (curve_run_[c] >= 0) motif_curves_[motif_[c]].push_back(c);
   }
-  std::vector<long> curve_run_;                        ///< per scene curve: its sample run or −1
-  std::vector<std::vector<std::size_t>> shape_curves_;  ///< per representative: its curves
+  std::vector<long> curve_run_;                         ///< per scene curve: its sample run or −1
+  std::vector<std::size_t> motif_;                      ///< per scene curve: its motif (a representative)
+  std::vector<std::vector<std::size_t>> motif_curves_;  ///< per motif representative: its curves
   /// Generation marks for "visited" while growing patches, one set per task.
   struct Marks {
     explicit Marks(std::size_t n) : mark_(n, 0) {}
@@ -222,8 +254,9 @@ class Detector {
     std::uint32_t generation_ = 0;
   };
 
-  /// Points of one transformation space (in bandwidth units) with seam twins; mean-shift; verify.
-  std::vector<Candidate> cluster(SymmetryType type, Marks& marks) const {
+  /// Points of one transformation space (in bandwidth units) with seam twins; mean-shift: the
+  /// modes, to be verified.
+  std::vector<Candidate> cluster(SymmetryType type) const {
     const double bp = o_.bandwidth_position_ * size_, ba = o_.bandwidth_angle_,
                  bl = o_.bandwidth_log_scale_;
     std::vector<double> pts;
@@ -302,7 +335,7 @@ class Detector {
       Candidate cand;
       cand.params_ = p;
       cand.seeds_ = std::move(seeds);
-      if (verify(cand, marks)) out.push_back(std::move(cand));
+      out.push_back(std::move(cand));
     }
     return out;
   }
@@ -356,14 +389,14 @@ class Detector {
         }
       }
     }
-    // The other subpaths of the shapes reached (a leaf's vein when the seeds lie on its outline)
-    // are part of the same motif: try their samples too.
-    std::vector<std::size_t> shapes;
-    for (std::uint32_t i : a) shapes.push_back(shape_[curve_of(i)]);
-    std::sort(shapes.begin(), shapes.end());
-    shapes.erase(std::unique(shapes.begin(), shapes.end()), shapes.end());
-    for (std::size_t shape : shapes)
-      for (std::size_t curve : shape_curves_[shape]) {
+    // The other subpaths of the motifs reached (a leaf's vein when the seeds lie on its outline,
+    // the other pieces of an outline cut by gaps) are part of the same motif: try them too.
+    std::vector<std::size_t> motifs;
+    for (std::uint32_t i : a) motifs.push_back(motif_[curve_of(i)]);
+    std::sort(motifs.begin(), motifs.end());
+    motifs.erase(std::unique(motifs.begin(), motifs.end()), motifs.end());
+    for (std::size_t motif : motifs)
+      for (std::size_t curve : motif_curves_[motif]) {
         const SampleRun& run = s_.runs_[std::size_t(curve_run_[curve])];
         for (std::size_t i = run.begin_; i < run.end_; ++i) {
           if (mark[i] == generation) continue;
@@ -547,9 +580,11 @@ class Detector {
         if (!keep[order[b]]) continue;
         const Candidate& k = in[order[b]];
         double agree = 0.0, total = 0.0;
+        const double near2 = 4 * tight_ * tight_;  // (2 · tight)², squared: no square roots here
         for (std::uint32_t i : c.a_) {
           total += s_.weight_[i];
-          if (Geom::L2(s_.point(i) * c.transform_ - s_.point(i) * k.transform_) < 2 * tight_) agree += s_.weight_[i];
+          const Point d = s_.point(i) * c.transform_ - s_.point(i) * k.transform_;
+          if (Geom::dot(d, d) < near2) agree += s_.weight_[i];
         }
         if (total > 0 && agree >= 0.8 * total) keep[order[a]] = 0;
       }
@@ -702,9 +737,10 @@ class Detector {
 
 std::vector<Symmetry> detect_symmetries(const Scene& scene, const Samples& samples,
                                         const std::vector<Match>& matches,
-                                        const SymmetryOptions& options, int threads) {
+                                        const SymmetryOptions& options, int threads,
+                                        const std::vector<std::pair<std::size_t, std::size_t>>& outlines) {
   if (samples.size() == 0 || matches.empty()) return {};
-  return Detector(scene, samples, matches, options, threads).run();
+  return Detector(scene, samples, matches, options, threads, outlines).run();
 }
 
 }  // namespace vecsym
