@@ -4,6 +4,8 @@
 
 #include <2geom/transforms.h>
 
+#include "vecsym/curve_length.h"
+
 namespace vecsym::testing {
 namespace {
 
@@ -74,7 +76,7 @@ void place_groups(GeneratedScene& g, Rng& rng, Encoding enc, const std::string& 
 double curve_length(const Geom::PathVector& pv) {
   double total = 0.0;
   for (const Geom::Path& p : pv)
-    for (const Geom::Curve& c : p) total += c.length(1e-4);
+    for (const Geom::Curve& c : p) total += vecsym::curve_length(c, 1e-4);
   return total;
 }
 
