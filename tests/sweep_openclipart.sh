@@ -116,7 +116,10 @@ check_output() {
       if ! timeout 60 rsvg-convert "$d/hidden.svg" -o "$d/out.png" 2> "$d/rsvg.err"; then
         echo "render-diff $secs tagged output does not render: $(head -c 200 "$d/rsvg.err")"; return
       fi
-      local ae; ae=$(compare -metric AE "$d/in.png" "$d/out.png" null: 2>&1)
+      # Byte-identical PNGs have identical pixels; only others go to ImageMagick, which cannot
+      # open the largest renderings (10562 x 16000 exhausts its pixel cache limits).
+      local ae=0
+      cmp -s "$d/in.png" "$d/out.png" || ae=$(compare -metric AE "$d/in.png" "$d/out.png" null: 2>&1 | tr '\n' ' ')
       if [ "$ae" != 0 ]; then echo "render-diff $secs $ae pixels differ"; return; fi
       echo rendered > "$d/rendered"
       rm -f "$d/in.png" "$d/out.png" "$d/hidden.svg"

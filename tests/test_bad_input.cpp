@@ -403,7 +403,8 @@ TEST_CASE("bad input: a document over --max-input-mb is refused, for every comma
   require_document(run({"clear", "--max-input-mb=2", in.string()}));
 }
 
-// Limit: --time-limit (default 30 s). A detection that reaches it stops after the step it is in,
+// Limit: --time-limit (default 30 s). A detection that reaches it stops (inside symmetry
+// verification and element growing, otherwise after the step it is in),
 // exits 0 with empty stderr and a valid document and report, and names the stage it stopped at.
 TEST_CASE("bad input: a detection that reaches --time-limit stops early and says where") {
   std::string doc = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 1000 1000\">\n";

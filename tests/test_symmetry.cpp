@@ -120,6 +120,18 @@ TEST_CASE("a heart's own mirror axis is found", "[symmetry]") {
   }
 }
 
+TEST_CASE("verification stops at the deadline: past it no mode is verified (issue 8)", "[symmetry]") {
+  const Affine pose = Geom::Scale(100) * Geom::Translate(300, 200);
+  const Detection d = run({motif("heart", pose)});
+  REQUIRE_FALSE(d.symmetries_.empty());
+  SymmetryOptions late;
+  late.deadline_ = Deadline::after(1e-9);  // passed before verification starts
+  CHECK(detect_symmetries(d.scene_, d.samples_, d.matches_, late).empty());
+  SymmetryOptions ample;
+  ample.deadline_ = Deadline::after(3600);
+  CHECK(detect_symmetries(d.scene_, d.samples_, d.matches_, ample).size() == d.symmetries_.size());
+}
+
 TEST_CASE("a motif and its transformed copy: the applied transform is reported", "[symmetry]") {
   Rng rng(11);
   for (const std::string name : {"leaf", "hook", "drop", "paisley", "bolt"}) {

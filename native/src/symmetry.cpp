@@ -146,6 +146,7 @@ class Detector {
       for (std::size_t m = 0; m < per_type[k].size(); ++m) modes.push_back({k, m});
     std::vector<char> passed(modes.size(), 0);
     parallel_for(modes.size(), threads_, [&](std::size_t k) {
+      if (o_.deadline_.expired()) return;  // out of time: this mode is not verified, not kept
       Marks marks(s_.size());
       passed[k] = verify(per_type[modes[k].first][modes[k].second], marks);
     });

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "vecsym/deadline.h"
 #include "vecsym/geometry.h"
 #include "vecsym/matching.h"
 #include "vecsym/sampling.h"
@@ -37,6 +38,10 @@ struct Symmetry {
 };
 
 struct SymmetryOptions {
+  /// Verification stops once this has passed (default: no limit): the modes not yet verified are
+  /// dropped, those verified stay. The pipeline sets it from DetectOptions::time_limit_ (issue 8:
+  /// one drawing spent 76 s verifying 1,000 modes with the default 30 s limit).
+  Deadline deadline_;
   /// d_ε of the verification (patch growing): a mapped sample must land this close to a sample
   /// of the art, as a fraction of scene size (paper §4.3: 1/100).
   double distance_tolerance_ = 0.01;
