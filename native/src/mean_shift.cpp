@@ -107,7 +107,9 @@ std::vector<MeanShiftMode> mean_shift(const std::vector<double>& points, std::si
 
   // Shift every seed to its mode (flat kernel of radius 1 in scaled units).
   std::vector<Seed> found;
-  for (Seed s : seeds) {
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    if (k % 64 == 0 && options.deadline_.expired()) break;
+    Seed s = seeds[k];
     double w = 0.0;
     for (int it = 0; it < options.max_iterations_; ++it) {
       std::array<double, kMaxDim> sum{};
@@ -135,7 +137,9 @@ std::vector<MeanShiftMode> mean_shift(const std::vector<double>& points, std::si
     return a.x < b.x;
   });
   std::vector<Seed> kept;
-  for (const Seed& s : found) {
+  for (std::size_t f = 0; f < found.size(); ++f) {
+    if (f % 64 == 0 && options.deadline_.expired()) break;  // out of time: the lighter modes go
+    const Seed& s = found[f];
     if (s.w < options.min_weight_) continue;
     bool near = false;
     for (const Seed& k : kept) {

@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "vecsym/deadline.h"
+
 namespace vecsym {
 
 struct MeanShiftOptions {
@@ -19,6 +21,8 @@ struct MeanShiftOptions {
   double merge_radius_ = 0.5;
   /// Modes whose window holds less weight are dropped (default 0: keep all).
   double min_weight_ = 0.0;
+  /// Seeds not yet shifted once this has passed are dropped (default: no limit; issue 8).
+  Deadline deadline_;
 };
 
 struct MeanShiftMode {

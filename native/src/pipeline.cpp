@@ -38,6 +38,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
   const Deadline deadline = Deadline::after(options.time_limit_);
   DetectOptions limited = options;  // the stages that check the deadline themselves
   limited.element_.deadline_ = deadline;
+  limited.symmetry_.deadline_ = deadline;
   // Each stage runs only while there is time left; a stage that is not reached is named.
   auto go_on = [&](const char* next) {
     if (!deadline.expired()) return true;
@@ -61,8 +62,9 @@ Detection detect(const Document& document, const DetectOptions& options) {
   }
   if (go_on("symmetry")) {
     // Patches grown onto one piece of an outline cut by short gaps try the others (§5, §6).
-    d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, options.symmetry_, threads,
+    d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, limited.symmetry_, threads,
                                       bridged_curves(d.samples_, gap_bridges(d.samples_, options.element_)));
+    if (deadline.expired()) d.stopped_at_ = "symmetry";  // cut short inside the stage
     clock.lap("symmetry");
   }
   if (options.arrangements_ && go_on("elements")) {

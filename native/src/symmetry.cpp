@@ -146,6 +146,7 @@ class Detector {
       for (std::size_t m = 0; m < per_type[k].size(); ++m) modes.push_back({k, m});
     std::vector<char> passed(modes.size(), 0);
     parallel_for(modes.size(), threads_, [&](std::size_t k) {
+      if (o_.deadline_.expired()) return;  // out of time: the modes left are dropped
       Marks marks(s_.size());
       passed[k] = verify(per_type[modes[k].first][modes[k].second], marks);
     });
@@ -300,6 +301,7 @@ class Detector {
     if (owner.empty()) return out;
     MeanShiftOptions ms;
     ms.min_weight_ = o_.min_cluster_size_;
+    ms.deadline_ = o_.deadline_;
     const auto modes = mean_shift(pts, dim, {}, ms);
     for (const MeanShiftMode& mode : modes) {
       Params p;
