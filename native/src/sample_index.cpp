@@ -70,23 +70,6 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
   std::array<std::pair<double, std::uint32_t>, kCandidates> near;
   std::size_t count = 0;
   const double reach2 = reach * reach;
-  // Cells nearest q first, so that a cell that cannot hold anything nearer than the kCandidates
-  // found is skipped (dense art puts hundreds of samples in a cell). The result is the same set
-  // in any visiting order: the smallest (squared distance, index) pairs.
-  std::array<std::pair<double, std::size_t>, kMaxOrderedCells> cells;
-  std::size_t cell_count = 0;
-  const bool ordered = std::size_t((cx1 - cx0 + 1) * (cy1 - cy0 + 1)) <= kMaxOrderedCells;
-  if (ordered) {
-    const double cell = 1.0 / inv_cell_, margin = 1e-9 * cell;  // boxes grown past rounding
-    for (long cy = cy0; cy <= cy1; ++cy)
-      for (long cx = cx0; cx <= cx1; ++cx) {
-        const double lx = x0_ + double(cx) * cell - margin, ly = y0_ + double(cy) * cell - margin;
-        const double hx = lx + cell + 2 * margin, hy = ly + cell + 2 * margin;
-        const double dx = std::max({0.0, lx - qx, qx - hx}), dy = std::max({0.0, ly - qy, qy - hy});
-        cells[cell_count++] = {dx * dx + dy * dy, std::size_t(cy * nx_ + cx)};
-      }
-    std::sort(cells.begin(), cells.begin() + long(cell_count));
-  }
   auto scan = [&](std::size_t c) {
       for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
         const std::uint32_t j = items_[k];
@@ -102,15 +85,8 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
         near[at] = entry;
       }
   };
-  if (ordered) {
-    for (std::size_t k = 0; k < cell_count; ++k) {
-      if (count == kCandidates && cells[k].first > near[kCandidates - 1].first) break;
-      scan(cells[k].second);
-    }
-  } else {
-    for (long cy = cy0; cy <= cy1; ++cy)
-      for (long cx = cx0; cx <= cx1; ++cx) scan(std::size_t(cy * nx_ + cx));
-  }
+  for (long cy = cy0; cy <= cy1; ++cy)
+    for (long cx = cx0; cx <= cx1; ++cx) scan(std::size_t(cy * nx_ + cx));
   const Point n = s_.normal(i) * t.withoutTranslation();
   const double nlen = std::sqrt(Geom::dot(n, n));
   constexpr double kCos30 = 0.8660254037844386;

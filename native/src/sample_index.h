@@ -29,8 +29,6 @@ class SampleIndex {
   static constexpr std::size_t kCandidates = 4;
   /// Most cells per sample; the cell grows beyond one spacing to respect it.
   static constexpr double kCellsPerSample = 4.0;
-  /// Queries reading at most this many cells visit them nearest first (maps_onto).
-  static constexpr std::size_t kMaxOrderedCells = 64;
 
   const Samples& s_;
   double x0_ = 0.0, y0_ = 0.0;     ///< lower-left corner of cell (0, 0)
