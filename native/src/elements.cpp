@@ -572,7 +572,7 @@ class ElementFinder {
 }  // namespace
 
 Elements find_elements(const Scene& scene, const Samples& samples, const std::vector<Match>& matches,
-                       const std::vector<Symmetry>& symmetries, const ElementOptions& options) {
+                       const ElementOptions& options) {
   if (samples.size() == 0) return {};
   return ElementFinder(scene, samples, options).run(matches);
 }

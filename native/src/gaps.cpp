@@ -296,14 +296,14 @@ std::vector<std::pair<std::size_t, std::size_t>> bridged_curves(const Samples& s
 }
 
 Elements find_elements_across_gaps(const Scene& scene, const Samples& samples, const std::vector<Match>& matches,
-                                   const std::vector<Symmetry>& symmetries, const DetectOptions& options) {
+                                   const DetectOptions& options) {
   const ElementOptions& eo = options.element_;
   const std::vector<GapBridge> bridges = gap_bridges(samples, eo);
-  if (bridges.empty()) return find_elements(scene, samples, matches, symmetries, eo);
+  if (bridges.empty()) return find_elements(scene, samples, matches, eo);
   const JoinedScene joined = join_gaps(scene, samples, bridges);
   const Samples js = sample(joined.scene_, options.sample_);
   const std::vector<Match> jm = match(js, options.match_, effective_threads(options.threads_));
-  Elements out = find_elements(joined.scene_, js, jm, symmetries, eo);
+  Elements out = find_elements(joined.scene_, js, jm, eo);
   restore(out, joined, js, scene, samples);
   return out;
 }

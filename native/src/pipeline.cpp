@@ -68,7 +68,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
     clock.lap("symmetry");
   }
   if (options.arrangements_ && go_on("elements")) {
-    d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, d.symmetries_, limited);
+    d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, limited);
     if (deadline.expired()) d.stopped_at_ = "elements";  // cut short inside the stage
     if (options.arrangement_.glide_) join_mirrored_classes(d.samples_, d.elements_);
     if (options.arrangement_.hierarchy_) add_groups(d.elements_, options.arrangement_);

@@ -185,8 +185,7 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
       if (flat.curves_.empty()) continue;
       const Samples samples = sample(flat, options.sample_);
       const std::vector<Match> matches = match(samples, options.match_);
-      const std::vector<Symmetry> symmetries = detect_symmetries(flat, samples, matches, options.symmetry_);
-      elements = find_elements_across_gaps(flat, samples, matches, symmetries, options);
+      elements = find_elements_across_gaps(flat, samples, matches, options);
       for (const Element& ue : elements.elements_) {
         // Elements made of curves the straightening bent are not the document's.
         const SourceKey key = key_of(ue);

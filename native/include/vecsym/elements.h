@@ -83,7 +83,6 @@ Frame frame_from_affine(const Affine& from_prototype);
 
 /// Elements of the scene from the verified matches (paper §4.4).
 Elements find_elements(const Scene& scene, const Samples& samples,
-                       const std::vector<Match>& matches, const std::vector<Symmetry>& symmetries,
-                       const ElementOptions& options = {});
+                       const std::vector<Match>& matches, const ElementOptions& options = {});
 
 }  // namespace vecsym

@@ -66,6 +66,6 @@ JoinedScene join_gaps(const Scene& scene, const Samples& samples, const std::vec
 /// samples and subpaths (ranges_, sources_, whole_subpaths_). Without bridges this is
 /// find_elements() on the inputs.
 Elements find_elements_across_gaps(const Scene& scene, const Samples& samples, const std::vector<Match>& matches,
-                                   const std::vector<Symmetry>& symmetries, const DetectOptions& options);
+                                   const DetectOptions& options);
 
 }  // namespace vecsym
