@@ -12,6 +12,10 @@ class NoOp(inkex.EffectExtension):
     def effect(self):
         pass
 
+    def has_changed(self, ret):
+        # inkex writes nothing when the document is unchanged; the peer writes it back.
+        return True
+
 
 if __name__ == "__main__":
     NoOp().run()
