@@ -70,7 +70,9 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
   std::array<std::pair<double, std::uint32_t>, kCandidates> near;
   std::size_t count = 0;
   const double reach2 = reach * reach;
-  auto scan = [&](std::size_t c) {
+  for (long cy = cy0; cy <= cy1; ++cy)
+    for (long cx = cx0; cx <= cx1; ++cx) {
+      const std::size_t c = std::size_t(cy * nx_ + cx);
       for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
         const std::uint32_t j = items_[k];
         const double dx = s_.x_[j] - qx, dy = s_.y_[j] - qy;
@@ -84,9 +86,7 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
         }
         near[at] = entry;
       }
-  };
-  for (long cy = cy0; cy <= cy1; ++cy)
-    for (long cx = cx0; cx <= cx1; ++cx) scan(std::size_t(cy * nx_ + cx));
+    }
   const Point n = s_.normal(i) * t.withoutTranslation();
   const double nlen = std::sqrt(Geom::dot(n, n));
   constexpr double kCos30 = 0.8660254037844386;
