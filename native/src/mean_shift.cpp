@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <unordered_map>
+#include <utility>
 
 namespace vecsym {
 namespace {
@@ -13,7 +15,17 @@ namespace {
 constexpr std::size_t kMaxDim = 4;
 using Cell = std::array<std::int64_t, kMaxDim>;
 
-/// Points sorted by grid cell, for "all points within one bandwidth" queries.
+struct CellHash {
+  std::size_t operator()(const Cell& c) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (std::int64_t v : c) h = (h ^ static_cast<std::uint64_t>(v)) * 0x100000001b3ull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+/// Points sorted by grid cell, for "all points within one bandwidth" queries. The occupied
+/// cells are hashed to their range of points: a query looks up its 3^dim cells in O(1) each
+/// (a binary search over all points per cell was most of mean-shift's time at N = 3000).
 class Grid {
  public:
   Grid(const std::vector<double>& scaled, std::size_t dim) : scaled_(scaled), dim_(dim) {
@@ -24,6 +36,13 @@ class Grid {
     for (std::size_t i = 0; i < n; ++i) cells_[i] = cell_of(&scaled[i * dim]);
     std::stable_sort(order_.begin(), order_.end(),
                      [&](std::size_t a, std::size_t b) { return cells_[a] < cells_[b]; });
+    ranges_.reserve(n);
+    for (std::size_t k = 0; k < n;) {
+      std::size_t e = k + 1;
+      while (e < n && cells_[order_[e]] == cells_[order_[k]]) ++e;
+      ranges_.emplace(cells_[order_[k]], std::make_pair(k, e));
+      k = e;
+    }
   }
 
   Cell cell_of(const double* x) const {
@@ -44,13 +63,14 @@ class Grid {
         c[d] += static_cast<std::int64_t>(rest % 3) - 1;
         rest /= 3;
       }
-      auto lo = std::lower_bound(order_.begin(), order_.end(), c,
-                                 [&](std::size_t i, const Cell& v) { return cells_[i] < v; });
-      for (auto it = lo; it != order_.end() && cells_[*it] == c; ++it) {
-        const double* p = &scaled_[*it * dim_];
+      const auto range = ranges_.find(c);
+      if (range == ranges_.end()) continue;
+      for (std::size_t k = range->second.first; k < range->second.second; ++k) {
+        const std::size_t i = order_[k];
+        const double* p = &scaled_[i * dim_];
         double d2 = 0.0;
         for (std::size_t d = 0; d < dim_; ++d) d2 += (p[d] - x[d]) * (p[d] - x[d]);
-        if (d2 <= radius * radius) f(*it, d2);
+        if (d2 <= radius * radius) f(i, d2);
       }
     }
   }
@@ -63,6 +83,7 @@ class Grid {
   std::size_t dim_;
   std::vector<std::size_t> order_;
   std::vector<Cell> cells_;
+  std::unordered_map<Cell, std::pair<std::size_t, std::size_t>, CellHash> ranges_;  ///< into order_
 };
 
 }  // namespace
@@ -136,21 +157,44 @@ std::vector<MeanShiftMode> mean_shift(const std::vector<double>& points, std::si
     if (a.w != b.w) return a.w > b.w;
     return a.x < b.x;
   });
+  // The kept modes are hashed by cells of side merge_radius_, so that "is a kept mode near"
+  // looks at the 3^dim cells around instead of every kept mode (quadratic with 18,000 modes).
   std::vector<Seed> kept;
+  const double merge = options.merge_radius_;
+  std::unordered_map<Cell, std::vector<std::size_t>, CellHash> kept_cells;
+  auto merge_cell = [&](const Seed& s) {
+    Cell c{};
+    for (std::size_t d = 0; d < dim; ++d) c[d] = static_cast<std::int64_t>(std::floor(s.x[d] / merge));
+    return c;
+  };
+  const std::size_t combos = static_cast<std::size_t>(std::pow(3, dim));
   for (std::size_t f = 0; f < found.size(); ++f) {
     if (f % 64 == 0 && options.deadline_.expired()) break;  // out of time: the lighter modes go
     const Seed& s = found[f];
     if (s.w < options.min_weight_) continue;
+    const Cell base = merge > 0 ? merge_cell(s) : Cell{};
     bool near = false;
-    for (const Seed& k : kept) {
-      double d2 = 0.0;
-      for (std::size_t d = 0; d < dim; ++d) d2 += (k.x[d] - s.x[d]) * (k.x[d] - s.x[d]);
-      if (d2 < options.merge_radius_ * options.merge_radius_) {
-        near = true;
-        break;
+    for (std::size_t combo = 0; combo < combos && !near && merge > 0; ++combo) {
+      Cell c = base;
+      std::size_t rest = combo;
+      for (std::size_t d = 0; d < dim; ++d) {
+        c[d] += static_cast<std::int64_t>(rest % 3) - 1;
+        rest /= 3;
+      }
+      const auto cell = kept_cells.find(c);
+      if (cell == kept_cells.end()) continue;
+      for (std::size_t m : cell->second) {
+        double d2 = 0.0;
+        for (std::size_t d = 0; d < dim; ++d) d2 += (kept[m].x[d] - s.x[d]) * (kept[m].x[d] - s.x[d]);
+        if (d2 < merge * merge) {
+          near = true;
+          break;
+        }
       }
     }
-    if (!near) kept.push_back(s);
+    if (near) continue;
+    if (merge > 0) kept_cells[base].push_back(kept.size());
+    kept.push_back(s);
   }
 
   // Assign each point to its nearest kept mode within one bandwidth.
