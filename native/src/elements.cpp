@@ -10,6 +10,7 @@
 #include <limits>
 
 
+#include "parallel.h"
 #include "rtree.h"
 #include "sample_index.h"
 #include "transform_fit.h"
@@ -55,8 +56,8 @@ struct Link {
 
 class ElementFinder {
  public:
-  ElementFinder(const Scene& scene, const Samples& samples, const ElementOptions& options)
-      : scene_(scene), s_(samples), options_(options), index_(samples),
+  ElementFinder(const Scene& scene, const Samples& samples, const ElementOptions& options, int threads)
+      : scene_(scene), s_(samples), options_(options), threads_(threads), index_(samples),
         tol_(options.distance_tolerance_ * samples.scale_.scene_size_),
         owner_(samples.size(), -1) {
     std::vector<std::pair<BBox, std::uint32_t>> boxes;
@@ -482,11 +483,17 @@ class ElementFinder {
     for (const SampleSet& set : sets_) out.elements_.push_back(describe(set));
     // Best fitting correspondences first; a mirrored one must fit clearly better than a rigid
     // one to win (a symmetric motif is a rotated copy, not a mirrored one).
-    std::vector<std::pair<double, Link>> ranked;
-    for (const Link& l : links_) {
-      auto [t, cost] = refit(l);
-      ranked.push_back({cost * (is_mirrored(t) ? kMirrorBias : 1.0), {l.a_, l.b_, t}});
-    }
+    // The refits are independent (N = 3000: 148,000 of them): chunks on the threads, each
+    // writing its own slots.
+    std::vector<std::pair<double, Link>> ranked(links_.size());
+    constexpr std::size_t kChunk = 64;
+    parallel_for((links_.size() + kChunk - 1) / kChunk, threads_, [&](std::size_t c) {
+      for (std::size_t k = c * kChunk; k < std::min(links_.size(), (c + 1) * kChunk); ++k) {
+        const Link& l = links_[k];
+        auto [t, cost] = refit(l);
+        ranked[k] = {cost * (is_mirrored(t) ? kMirrorBias : 1.0), {l.a_, l.b_, t}};
+      }
+    });
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const auto& x, const auto& y) { return x.first < y.first; });
     std::vector<Link> links;
@@ -557,6 +564,7 @@ class ElementFinder {
   const Scene& scene_;
   const Samples& s_;
   const ElementOptions& options_;
+  int threads_ = 1;
   SampleIndex index_;
   double tol_;
   std::vector<long> owner_;  ///< element of each sample, or -1
@@ -572,9 +580,9 @@ class ElementFinder {
 }  // namespace
 
 Elements find_elements(const Scene& scene, const Samples& samples, const std::vector<Match>& matches,
-                       const ElementOptions& options) {
+                       const ElementOptions& options, int threads) {
   if (samples.size() == 0) return {};
-  return ElementFinder(scene, samples, options).run(matches);
+  return ElementFinder(scene, samples, options, threads).run(matches);
 }
 
 }  // namespace vecsym

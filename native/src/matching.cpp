@@ -102,6 +102,7 @@ class Matcher {
   int half_;
   std::vector<char> usable_, corner_;
   std::vector<Point> feature_;        ///< unit direction: curvature vector, or corner bisector
+  std::vector<double> feature_angle_; ///< its angle, radians (atan2 once per sample, not per pair)
   std::vector<Keyed> by_curvature_;   ///< |κ|·size of usable curve samples
   std::vector<Keyed> by_turn_;        ///< |turn| of corners
   std::vector<Keyed> by_slope_;       ///< |dκ/ds|/κ², similarity invariant, for scaling
@@ -167,6 +168,8 @@ class Matcher {
       feature_[i] = k > 0 ? normal : -normal;
       kappas.push_back(std::abs(k) * size_);
     }
+    feature_angle_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) feature_angle_[i] = std::atan2(feature_[i][Geom::Y], feature_[i][Geom::X]);
     if (!kappas.empty()) {
       std::sort(kappas.begin(), kappas.end());
       kappa_ref_ = std::max(1e-9, kappas[std::min(kappas.size() - 1, kappas.size() * 9 / 10)]);
@@ -258,8 +261,7 @@ class Matcher {
   /// Straight-line art has no curvature ratio: a scaled corner is recognised by the ratio of the
   /// edges on both sides (arc length to the previous and next corner), which must agree.
   void try_corner_scaling(std::uint32_t i, std::uint32_t j, std::vector<Match>& out) const {
-    const Point ui = feature_[i], uj = feature_[j];
-    const double phi = std::atan2(uj[Geom::Y], uj[Geom::X]) - std::atan2(ui[Geom::Y], ui[Geom::X]);
+    const double phi = feature_angle_[j] - feature_angle_[i];
     const Point ti = -Geom::rot90(s_.normal(i)), tj = -Geom::rot90(s_.normal(j));
     const bool forward = Geom::dot(ti * Geom::Rotate(phi), tj) >= 0;
     const double next_i = edge_[i].second, prev_i = edge_[i].first;
@@ -274,9 +276,7 @@ class Matcher {
 
   /// Rigid (or similarity with `scale`) and mirrored hypotheses aligning the feature directions.
   void try_pair(std::uint32_t i, std::uint32_t j, double scale, std::vector<Match>& out) const {
-    const Point ui = feature_[i], uj = feature_[j];
-    const double bi = std::atan2(ui[Geom::Y], ui[Geom::X]);
-    const double bj = std::atan2(uj[Geom::Y], uj[Geom::X]);
+    const double bi = feature_angle_[i], bj = feature_angle_[j];
     const Point ti = -Geom::rot90(s_.normal(i)), tj = -Geom::rot90(s_.normal(j));
     const bool rigid = scale == 1.0;
     for (int mirrored = 0; mirrored < 2; ++mirrored) {

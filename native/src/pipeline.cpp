@@ -4,6 +4,8 @@
 #include "vecsym/gaps.h"
 
 #include <chrono>
+#include <future>
+#include <thread>
 
 #include "parallel.h"
 
@@ -18,6 +20,8 @@ class StageClock {
     out_[stage] = ms(last_, t);
     last_ = t;
   }
+  /// Starts the next lap now (the time since the last lap belongs to no stage).
+  void skip() { last_ = now(); }
   void finish() { out_["total"] = ms(start_, now()); }
 
  private:
@@ -60,13 +64,25 @@ Detection detect(const Document& document, const DetectOptions& options) {
     d.matches_ = match(d.samples_, options.match_, threads);
     clock.lap("match");
   }
-  if (go_on("symmetry")) {
+  // Symmetries and elements both read only the samples and matches (elements come from the
+  // matches alone, §4.4), and nothing after elements reads the symmetries: with two threads,
+  // symmetry detection runs beside elements, arrangements and un-warping, so that each fills
+  // the core the other leaves idle in its serial parts (mean-shift per space, greedy element
+  // growing). Each stage keeps its own time in timing_ms, so concurrent stages overlap there.
+  bool symmetry_cut = false;
+  auto find_symmetries = [&]() -> double {
+    const auto start = std::chrono::steady_clock::now();
     // Patches grown onto one piece of an outline cut by short gaps try the others (§5, §6).
     d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, limited.symmetry_, threads,
                                       bridged_curves(d.samples_, gap_bridges(d.samples_, options.element_)));
-    if (deadline.expired()) d.stopped_at_ = "symmetry";  // cut short inside the stage
-    clock.lap("symmetry");
-  }
+    symmetry_cut = deadline.expired();  // cut short inside the stage
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
+  std::future<double> symmetry_ms;
+  if (go_on("symmetry"))
+    symmetry_ms = std::async(threads > 1 && options.arrangements_ ? std::launch::async : std::launch::deferred,
+                             find_symmetries);
+  clock.skip();
   if (options.arrangements_ && go_on("elements")) {
     d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, limited);
     if (deadline.expired()) d.stopped_at_ = "elements";  // cut short inside the stage
@@ -81,6 +97,10 @@ Detection detect(const Document& document, const DetectOptions& options) {
       detect_unwarped(d, limited, deadline);
       clock.lap("unwarp");
     }
+  }
+  if (symmetry_ms.valid()) {
+    d.timing_ms_["symmetry"] = symmetry_ms.get();
+    if (symmetry_cut) d.stopped_at_ = "symmetry";  // the first stage cut, in pipeline order
   }
   if (!options.symmetries_) d.symmetries_.clear();
   clock.finish();

@@ -343,7 +343,11 @@ bool Samples::point_along(std::size_t i, double offset, Point& out) const {
   const double length = run.length_;
   double target = arclen_[i] + offset;
   if (run.closed_) {
-    if (target < 0 || target >= length) {  // fmod is exact, and the identity, inside [0, length)
+    // fmod is exact, and the identity, inside (−length, length); one length above, the
+    // subtraction is exact too (Sterbenz) and gives the same value without the call.
+    if (target >= length && target < 2 * length) {
+      target -= length;
+    } else if (target < 0 || target >= length) {
       target = std::fmod(target, length);
       if (target < 0) target += length;
     }

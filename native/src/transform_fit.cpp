@@ -47,7 +47,6 @@ TransformFit fit_similarity(std::span<const Point> from, std::span<const Point> 
   const Point t = cq - rc;
   fit.transform_ = Affine(l0, l1, l2, l3, t[Geom::X], t[Geom::Y]);
   fit.scale_ = scale;
-  fit.angle_ = std::atan2(s, c);
   // The map written out (as Point * Affine computes it) rather than through lib2geom's
   // out-of-line operator: this loop runs for every phase of every match refinement (§4.3).
   double sq = 0.0, max2 = 0.0;

@@ -12,7 +12,6 @@ namespace vecsym {
 struct TransformFit {
   Affine transform_;        ///< maps `from` onto `to`
   double scale_ = 1.0;
-  double angle_ = 0.0;      ///< radians: rotation part (after the mirror for mirrored fits)
   double rms_ = 0.0;        ///< root-mean-square residual
   double max_error_ = 0.0;  ///< largest residual
   bool ok_ = false;         ///< false when the points are degenerate (fewer than 2 distinct)

@@ -81,8 +81,10 @@ struct ElementOptions {
 /// orientation; angle and scale of its linear part after the mirror about the x axis.
 Frame frame_from_affine(const Affine& from_prototype);
 
-/// Elements of the scene from the verified matches (paper §4.4).
+/// Elements of the scene from the verified matches (paper §4.4). The correspondences are
+/// refitted on up to `threads` threads; the result does not depend on it.
 Elements find_elements(const Scene& scene, const Samples& samples,
-                       const std::vector<Match>& matches, const ElementOptions& options = {});
+                       const std::vector<Match>& matches, const ElementOptions& options = {},
+                       int threads = 1);
 
 }  // namespace vecsym
