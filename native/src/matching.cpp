@@ -398,11 +398,13 @@ class Matcher {
     }
     const bool with_scale = h.scale_ != 1.0;
     const double step = s_.spacing_ * h.scale_;
+    std::array<std::size_t, 64> cursor;  // per neighbour: where its last phase was found
+    cursor.fill(j);
     auto evaluate = [&](double phase, TransformFit& fit) {
       std::size_t used = 0;
       for (std::size_t k = 0; k < count; ++k) {
         Point q;
-        if (!s_.point_along(j, along[k] + phase, q)) continue;
+        if (!s_.point_along(j, along[k] + phase, q, cursor[k])) continue;
         f[used] = from[k];
         to[used++] = q;
       }

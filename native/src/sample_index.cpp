@@ -1,5 +1,7 @@
 #include "sample_index.h"
 
+#include "transform_fit.h"
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -56,7 +58,7 @@ Point closest_on_segment(Point a, Point b, Point p) {
 bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uint32_t& hit,
                             Point& foot) const {
   if (items_.empty()) return false;
-  const Point q = s_.point(i) * t;
+  const Point q = transformed(s_.point(i), t);
   const double qx = q[Geom::X], qy = q[Geom::Y];
   if (!std::isfinite(qx) || !std::isfinite(qy)) return false;
   // A sample up to one spacing further away can still have the curve pass within tol of q.
@@ -87,8 +89,9 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
         near[at] = entry;
       }
     }
-  const Point n = s_.normal(i) * t.withoutTranslation();
+  const Point n = transformed_direction(s_.normal(i), t);
   const double nlen = std::sqrt(Geom::dot(n, n));
+  const Point unit_n = nlen > 0 ? n / nlen : n;
   constexpr double kCos30 = 0.8660254037844386;
   // The curve passing closest wins, not the nearest sample: between two samples of a short
   // stroke the image can lie nearer a sample of another curve. Candidates stop at a foot this
@@ -98,7 +101,7 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
   for (std::size_t c = 0; c < count; ++c) {
     const auto [near2, j] = near[c];
     const bool corner = ((s_.flags_[i] | s_.flags_[j]) & kCornerFlag) != 0;
-    if (!corner && nlen > 0 && std::abs(Geom::dot(n / nlen, s_.normal(j))) < kCos30) continue;
+    if (!corner && nlen > 0 && std::abs(Geom::dot(unit_n, s_.normal(j))) < kCos30) continue;
     // Foot of q on the curve through j: project on the chords to the neighbours, then refine on
     // the Hermite interpolant (exact repeats then land within a tiny tolerance).
     double offset = 0.0, best2 = near2;

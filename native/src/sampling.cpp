@@ -339,6 +339,11 @@ long Samples::neighbour(std::size_t i, long k) const {
 }
 
 bool Samples::point_along(std::size_t i, double offset, Point& out) const {
+  std::size_t from = i;
+  return point_along(i, offset, out, from);
+}
+
+bool Samples::point_along(std::size_t i, double offset, Point& out, std::size_t& start) const {
   const SampleRun& run = runs_[run_[i]];
   const double length = run.length_;
   double target = arclen_[i] + offset;
@@ -358,9 +363,9 @@ bool Samples::point_along(std::size_t i, double offset, Point& out) const {
   // the target in the run, galloping outwards from i first since offsets are mostly a few
   // spacings (a binary search over the whole run was a hot spot of matching, §4.3).
   const long begin = static_cast<long>(run.begin_), end = static_cast<long>(run.end_);
-  const long from = static_cast<long>(i);
+  const long from = std::clamp(static_cast<long>(start), begin, end - 1);
   long lo, hi;  // the bound lies in [lo, hi]
-  if (arclen_[i] <= target) {
+  if (arclen_[std::size_t(from)] <= target) {
     lo = hi = from + 1;
     for (long step = 1; hi < end && arclen_[std::size_t(hi)] <= target;) {
       lo = hi + 1;
@@ -380,6 +385,7 @@ bool Samples::point_along(std::size_t i, double offset, Point& out) const {
   }
   std::size_t b = static_cast<std::size_t>(
       std::upper_bound(arclen_.begin() + lo, arclen_.begin() + hi, target) - arclen_.begin());
+  start = b;
   std::size_t a;
   double s0, s1;
   if (b == run.begin_) {

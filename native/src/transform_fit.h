@@ -23,6 +23,16 @@ struct TransformFit {
 TransformFit fit_similarity(std::span<const Point> from, std::span<const Point> to, bool mirrored,
                             bool with_scale, std::span<const double> weights = {});
 
+/// p · m, the same sums in the same order as lib2geom's out-of-line Point::operator*=, inline
+/// for the hot loops (patch growing, §4.3).
+inline Point transformed(Point p, const Affine& m) {
+  return Point(p[Geom::X] * m[0] + p[Geom::Y] * m[2] + m[4], p[Geom::X] * m[1] + p[Geom::Y] * m[3] + m[5]);
+}
+/// The linear part of m applied to v (a direction); as v · m.withoutTranslation() up to the sign of zeros.
+inline Point transformed_direction(Point v, const Affine& m) {
+  return Point(v[Geom::X] * m[0] + v[Geom::Y] * m[2], v[Geom::X] * m[1] + v[Geom::Y] * m[3]);
+}
+
 /// Rotation angle (radians) of the linear part of a similarity; for a mirrored one, the angle of
 /// R in R·F.
 double rotation_angle(const Affine& t);
