@@ -16,6 +16,14 @@ file(GLOB VECSYM_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/supp
 if(VECSYM_TEST_SUPPORT)
   target_sources(vecsym_test_main PRIVATE ${VECSYM_TEST_SUPPORT})
 endif()
+# catch_discover_tests passes each test name through a CMake list: a ';' splits it and a
+# bracket stops the splitting, so such a test case would silently never run under ctest.
+foreach(src ${VECSYM_TEST_SOURCES})
+  file(STRINGS ${src} bad_names REGEX "TEST_CASE\\(\"[^\"]*[];[][^\"]*\"")
+  if(bad_names)
+    message(FATAL_ERROR "${src}: a TEST_CASE name holds ';', '[' or ']', which ctest cannot run: ${bad_names}")
+  endif()
+endforeach()
 foreach(src ${VECSYM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

@@ -129,7 +129,7 @@ TEST_CASE("merging is switched off by merge_paths_") {
   CHECK(apart >= 9);
 }
 
-TEST_CASE("ids are a1, a2, … and stable; merged parts are named") {
+TEST_CASE("ids are a1, a2, … and stable, and merged parts are named") {
   const SyntheticScene scene = make_scene("merged", 2);
   const auto first = find_arrangements(scene.elements_, {}, scene.scene_size_);
   const auto second = find_arrangements(scene.elements_, {}, scene.scene_size_);

@@ -98,7 +98,7 @@ TEST_CASE("alternating elements across a stem are not connected as a zig-zag") {
   }
 }
 
-TEST_CASE("rings close; a stray near a ring is left out") {
+TEST_CASE("rings close, and a stray near a ring is left out") {
   for (int n : {5, 8, 16}) {
     std::vector<Point> p;
     for (int k = 0; k < n; ++k) p.push_back(100.0 * Point(std::cos(2 * kPi * k / n), std::sin(2 * kPi * k / n)));
@@ -115,7 +115,7 @@ TEST_CASE("rings close; a stray near a ring is left out") {
   }
 }
 
-TEST_CASE("a sharp corner ends a row; equal scale factors chain scaled elements") {
+TEST_CASE("a sharp corner ends a row, and equal scale factors chain scaled elements") {
   ArrangementOptions options;
   std::vector<Point> p;
   for (int k = 0; k < 5; ++k) p.emplace_back(k * 30.0, 0.0);

@@ -37,7 +37,7 @@ TEST_CASE("a straight row is a line from the first to the last centroid") {
   for (int k = 0; k < 5; ++k) CHECK(f.positions_[std::size_t(k)] == Approx(50.0 * k));
 }
 
-TEST_CASE("a ring is a closed circle starting at the first element; an arc is an arc") {
+TEST_CASE("a ring is a closed circle starting at the first element, and an arc is an arc") {
   for (int sign : {1, -1}) {
     std::vector<Point> p;
     for (int k = 0; k < 8; ++k) {
@@ -65,7 +65,7 @@ TEST_CASE("a ring is a closed circle starting at the first element; an arc is an
   }
 }
 
-TEST_CASE("a sine wave is a spline through every centroid; positions are arc lengths") {
+TEST_CASE("a sine wave is a spline through every centroid, and positions are arc lengths") {
   std::vector<Point> p;
   for (int k = 0; k < 9; ++k) p.emplace_back(40.0 * k, 30.0 * std::sin(0.6 * k));
   const FittedPath f = fit_path(p, false, {});

@@ -424,7 +424,7 @@ TEST_CASE("bad input: a detection that reaches --time-limit stops early and says
 
 // --- Tagging and editing. ---
 
-TEST_CASE("bad input: ids with quotes, spaces, unicode, ]]> and markup characters") {
+TEST_CASE("bad input: ids with quotes, spaces, unicode, the CDATA end marker and markup characters") {
   std::string tagged = require_round_trip(bad("odd_ids.svg"));
   CHECK(tagged.find("vecsym:added-id=\"empty\"") != std::string::npos);  // id="" comes back on clear
   for (const char* id : {"a\"b", "with space", "ünïcødé-✓", "]]>", "<tag>&", "it's"}) {

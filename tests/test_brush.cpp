@@ -54,7 +54,7 @@ TEST_CASE("brush: constant spacing and orientation carry from a sine onto a spir
   }
 }
 
-TEST_CASE("brush: a closed target gets a whole number of equal gaps; count may be given") {
+TEST_CASE("brush: a closed target gets a whole number of equal gaps, and count may be given") {
   GeneratedArrangement src = make_source(line_curve(Point(100, 100), Point(900, 200)), 6, 60, 25, false, 0, 1.0, false);
   GuideCurve ring = circle_curve(Point(500, 500), 200, 0.3);
   BrushResult r = brush_along_path(src.arrangement_, ring.as_path()[0], true, {});

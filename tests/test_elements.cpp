@@ -109,7 +109,7 @@ TEST_CASE("a row of leaves gives one element per leaf, in every encoding") {
   }
 }
 
-TEST_CASE("mirrored and scaled instances keep their class; frames say so") {
+TEST_CASE("mirrored and scaled instances keep their class, and frames say so") {
   Found total;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     Rng rng(seed);

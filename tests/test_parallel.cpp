@@ -67,7 +67,7 @@ TEST_CASE("parallel_for: an exception thrown by a task reaches the caller") {
   }
 }
 
-TEST_CASE("effective_threads: 0 is the hardware concurrency, at most two; other values are kept") {
+TEST_CASE("effective_threads: 0 is the hardware concurrency, at most two, and other values are kept") {
   CHECK(effective_threads(0) >= 1);
   CHECK(effective_threads(0) <= kMaxDefaultThreads);
   CHECK(effective_threads(1) == 1);

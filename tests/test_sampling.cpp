@@ -56,7 +56,7 @@ TEST_CASE("curvature of Béziers matches finite differences", "[sampling]") {
   CHECK(curvature_at(line, 0.3) == 0.0);
 }
 
-TEST_CASE("samples are equally spaced; corners carry samples and flags", "[sampling]") {
+TEST_CASE("samples are equally spaced, and corners carry samples and flags", "[sampling]") {
   const Scene scene = make_scene({parse_path("M 0 0 L 100 0 L 100 100 L 0 100 Z")});
   const Samples s = sample(scene);
   REQUIRE(s.runs_.size() == 1);
@@ -80,7 +80,7 @@ TEST_CASE("samples are equally spaced; corners carry samples and flags", "[sampl
     CHECK(s.arclen_[i] - s.arclen_[i - 1] == Approx(s.spacing_).epsilon(0.05));
 }
 
-TEST_CASE("open paths include both ends; neighbour() stops there", "[sampling]") {
+TEST_CASE("open paths include both ends, and neighbour() stops there", "[sampling]") {
   const Scene scene = make_scene({parse_path("M 0 0 C 30 50 70 50 100 0")});
   const Samples s = sample(scene);
   REQUIRE(s.size() > 10);

@@ -289,7 +289,7 @@ TEST_CASE("rect rx/ry: auto rules and clamping") {
   CHECK(geometry("<rect width='20' height='10' rx='0' ry='3'/>").paths[0].size_closed() == 4);
 }
 
-TEST_CASE("rect: zero, negative or missing sizes draw nothing; units convert at 96 dpi") {
+TEST_CASE("rect: zero, negative or missing sizes draw nothing, and units convert at 96 dpi") {
   CHECK(geometry("<rect width='0' height='5'/>").paths.empty());
   CHECK(geometry("<rect width='-3' height='5'/>").paths.empty());
   CHECK(geometry("<rect width='3'/>").paths.empty());
