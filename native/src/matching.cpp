@@ -412,21 +412,35 @@ class Matcher {
       fit = fit_similarity({f.data(), used}, {to.data(), used}, h.mirrored_, with_scale);
       return fit.ok_;
     };
+    // The best of 7 phases a quarter spacing apart, coarse to fine: the three at −½, 0, ½, then
+    // the two next to the best of those. On an error that has one minimum over the phases (the
+    // common case) that is the best of all 7, in 5 fits instead of 7. Both neighbours of the
+    // best are then fitted already, unless it lies at an end (−¾ or ¾), for the parabola.
     constexpr std::array<double, 7> kPhases = {-0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75};
-    std::array<double, 7> rms{};
+    constexpr double kUnfitted = -1.0;
+    std::array<double, 7> rms;
+    rms.fill(kUnfitted);
     TransformFit best;
     int best_k = -1;
-    for (std::size_t k = 0; k < kPhases.size(); ++k) {
+    auto try_phase = [&](int k) {
+      if (k < 0 || k >= int(kPhases.size()) || rms[std::size_t(k)] != kUnfitted) return;
       TransformFit fit;
-      rms[k] = evaluate(kPhases[k] * step, fit) ? fit.rms_ : 1e300;
-      if (rms[k] < 1e300 && (best_k < 0 || rms[k] < best.rms_)) {
+      rms[std::size_t(k)] = evaluate(kPhases[std::size_t(k)] * step, fit) ? fit.rms_ : 1e300;
+      if (rms[std::size_t(k)] < 1e300 && (best_k < 0 || rms[std::size_t(k)] < best.rms_ ||
+                                          (rms[std::size_t(k)] == best.rms_ && k < best_k))) {
         best = fit;
-        best_k = int(k);
+        best_k = k;
       }
+    };
+    for (int k : {1, 3, 5}) try_phase(k);
+    const int coarse = best_k;
+    if (coarse >= 0) {
+      try_phase(coarse - 1);
+      try_phase(coarse + 1);
     }
     if (best_k < 0) return false;
     if (best_k > 0 && best_k + 1 < int(kPhases.size())) {  // parabolic refinement of the phase
-      const double r0 = rms[best_k - 1], r1 = rms[best_k], r2 = rms[best_k + 1];
+      const double r0 = rms[std::size_t(best_k - 1)], r1 = rms[std::size_t(best_k)], r2 = rms[std::size_t(best_k + 1)];
       const double denom = r0 - 2 * r1 + r2;
       if (denom > 0) {
         const double shift = 0.5 * (r0 - r2) / denom;
