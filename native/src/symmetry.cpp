@@ -466,12 +466,12 @@ class Detector {
     Affine t = transform_of(c.params_, ref_);
     std::vector<std::uint32_t> a, b;
     std::vector<Point> foot;
-    // Two rounds at d_ε from the mode, then the tolerance shrinks by thirds to the tight one (a
-    // refit from loose correspondences can be off by more than the tight tolerance), and one
-    // more round there.
-    std::vector<double> schedule = {eps_, eps_};
+    // One round at d_ε from the mode, then the tolerance shrinks by thirds to the tight one (a
+    // refit from loose correspondences can be off by more than the tight tolerance), one refit
+    // there, and the final patches grown with it: 6 growths (8 before, with a second round at
+    // d_ε and at the tight tolerance; the evaluation suites give the same numbers without them).
+    std::vector<double> schedule = {eps_};
     for (double tol = eps_ / 3; tol > tight_; tol /= 3) schedule.push_back(tol);
-    schedule.push_back(tight_);
     schedule.push_back(tight_);
     for (double tol : schedule) {
       grow(t, tol, c.seeds_, a, b, foot, marks);
