@@ -302,7 +302,7 @@ Elements find_elements_across_gaps(const Scene& scene, const Samples& samples, c
   const int threads = effective_threads(options.threads_);
   if (bridges.empty()) return find_elements(scene, samples, matches, eo, threads);
   const JoinedScene joined = join_gaps(scene, samples, bridges);
-  const Samples js = sample(joined.scene_, options.sample_);
+  const Samples js = sample(joined.scene_, options.sample_, threads);
   const std::vector<Match> jm = match(js, options.match_, threads);
   Elements out = find_elements(joined.scene_, js, jm, eo, threads);
   restore(out, joined, js, scene, samples);

@@ -57,7 +57,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
   }
   const int threads = effective_threads(options.threads_);
   if (go_on("sample")) {
-    d.samples_ = sample(d.scene_, options.sample_);
+    d.samples_ = sample(d.scene_, options.sample_, threads);
     clock.lap("sample");
   }
   if (go_on("match")) {

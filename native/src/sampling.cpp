@@ -2,6 +2,8 @@
 /// signature of Eq. 1, arc-length weights and line/corner flags.
 #include "vecsym/sampling.h"
 
+#include "parallel.h"
+
 #include "vecsym/curve_length.h"
 
 #include <algorithm>
@@ -439,22 +441,67 @@ void sample_curve(const Geom::Path& path, std::size_t curve_index, double spacin
   sample_path(path, path.closed(), curve_index, spacing, options, size, out);
 }
 
-Samples sample(const Scene& scene, const SampleOptions& options) {
+namespace {
+
+/// Appends `part` (the samples of some curves, indexed from 0) to `out`.
+void append(Samples& out, Samples&& part) {
+  const std::size_t offset = out.size();
+  const auto run_offset = static_cast<std::uint32_t>(out.runs_.size());
+  auto extend = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+  extend(out.x_, part.x_);
+  extend(out.y_, part.y_);
+  extend(out.nx_, part.nx_);
+  extend(out.ny_, part.ny_);
+  extend(out.curvature_, part.curvature_);
+  extend(out.curvature_slope_, part.curvature_slope_);
+  extend(out.weight_, part.weight_);
+  extend(out.arclen_, part.arclen_);
+  extend(out.turn_, part.turn_);
+  extend(out.in_x_, part.in_x_);
+  extend(out.in_y_, part.in_y_);
+  extend(out.out_x_, part.out_x_);
+  extend(out.out_y_, part.out_y_);
+  extend(out.flags_, part.flags_);
+  for (std::uint32_t r : part.run_) out.run_.push_back(r + run_offset);
+  for (SampleRun run : part.runs_) {
+    run.begin_ += offset;
+    run.end_ += offset;
+    out.runs_.push_back(run);
+  }
+}
+
+}  // namespace
+
+Samples sample(const Scene& scene, const SampleOptions& options, int threads) {
   Samples out;
   out.scale_.scene_size_ = scene.size_;
   if (!(scene.size_ > 0) || !std::isfinite(scene.size_)) return out;
   double spacing = options.spacing_ * scene.size_;
+  // The curves are measured and sampled in chunks on the threads; lengths are summed and the
+  // chunks appended in curve order, so the samples do not depend on the number of threads.
+  const std::size_t n = scene.curves_.size();
+  constexpr std::size_t kChunk = 32;
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<std::vector<double>> lengths(n);
+  parallel_for(chunks, threads, [&](std::size_t c) {
+    for (std::size_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k) {
+      const Geom::Path& path = scene.curves_[k].path_;
+      for (std::size_t seg = 0; seg < path.size_closed(); ++seg) lengths[k].push_back(curve_length(path[seg], spacing));
+    }
+  });
   // Respect max_samples_: estimate total length and widen the spacing if needed.
   double total = 0.0;
-  for (const SceneCurve& curve : scene.curves_)
-    for (std::size_t k = 0; k < curve.path_.size_closed(); ++k)
-      total += curve_length(curve.path_[k], spacing);
+  for (const std::vector<double>& curve : lengths)
+    for (double length : curve) total += length;
   if (options.max_samples_ > 0 && total / spacing > double(options.max_samples_))
     spacing = total / double(options.max_samples_);
   out.spacing_ = spacing;
-  for (std::size_t c = 0; c < scene.curves_.size(); ++c)
-    sample_path(scene.curves_[c].path_, scene.curves_[c].closed_, c, spacing, options, scene.size_,
-                out);
+  std::vector<Samples> parts(chunks);
+  parallel_for(chunks, threads, [&](std::size_t c) {
+    for (std::size_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k)
+      sample_path(scene.curves_[k].path_, scene.curves_[k].closed_, k, spacing, options, scene.size_, parts[c]);
+  });
+  for (Samples& part : parts) append(out, std::move(part));
   return out;
 }
 

@@ -81,8 +81,9 @@ struct SampleOptions {
 /// Each subpath is cut at its corners (tangent discontinuities) and every piece between corners
 /// gets round(length / d_s) equal intervals, so corners always carry a sample (kCornerFlag,
 /// turn_, normal along the bisector) and sample positions do not depend on how the curve is
-/// split into segments.
-Samples sample(const Scene& scene, const SampleOptions& options = {});
+/// split into segments. Curves are measured and sampled on up to `threads` threads; the
+/// samples do not depend on it.
+Samples sample(const Scene& scene, const SampleOptions& options = {}, int threads = 1);
 
 /// Samples of one curve at an explicit spacing (used when a scaled copy must be resampled at
 /// d_s·s, paper §4.3 "Scaling"). Appends to `out` as one run for `curve_index`.
