@@ -15,6 +15,16 @@ namespace {
 constexpr std::size_t kMaxDim = 4;
 using Cell = std::array<std::int64_t, kMaxDim>;
 
+/// The `combo`-th of the 3^dim cells around `base` (each coordinate −1, 0, +1; combo 0 first).
+Cell neighbour_cell(const Cell& base, std::size_t combo, std::size_t dim) {
+  Cell c = base;
+  for (std::size_t d = 0; d < dim; ++d) {
+    c[d] += static_cast<std::int64_t>(combo % 3) - 1;
+    combo /= 3;
+  }
+  return c;
+}
+
 struct CellHash {
   std::size_t operator()(const Cell& c) const {
     std::uint64_t h = 0x9e3779b97f4a7c15ull;
@@ -57,13 +67,7 @@ class Grid {
     const Cell base = cell_of(x);
     const std::size_t combos = static_cast<std::size_t>(std::pow(3, dim_));
     for (std::size_t combo = 0; combo < combos; ++combo) {
-      Cell c = base;
-      std::size_t rest = combo;
-      for (std::size_t d = 0; d < dim_; ++d) {
-        c[d] += static_cast<std::int64_t>(rest % 3) - 1;
-        rest /= 3;
-      }
-      const auto range = ranges_.find(c);
+      const auto range = ranges_.find(neighbour_cell(base, combo, dim_));
       if (range == ranges_.end()) continue;
       for (std::size_t k = range->second.first; k < range->second.second; ++k) {
         const std::size_t i = order_[k];
@@ -175,13 +179,7 @@ std::vector<MeanShiftMode> mean_shift(const std::vector<double>& points, std::si
     const Cell base = merge > 0 ? merge_cell(s) : Cell{};
     bool near = false;
     for (std::size_t combo = 0; combo < combos && !near && merge > 0; ++combo) {
-      Cell c = base;
-      std::size_t rest = combo;
-      for (std::size_t d = 0; d < dim; ++d) {
-        c[d] += static_cast<std::int64_t>(rest % 3) - 1;
-        rest /= 3;
-      }
-      const auto cell = kept_cells.find(c);
+      const auto cell = kept_cells.find(neighbour_cell(base, combo, dim));
       if (cell == kept_cells.end()) continue;
       for (std::size_t m : cell->second) {
         double d2 = 0.0;
