@@ -2,6 +2,7 @@
 /// signature of Eq. 1, arc-length weights and line/corner flags.
 #include "vecsym/sampling.h"
 
+#include "curve_derivatives.h"
 #include "parallel.h"
 
 #include "vecsym/curve_length.h"
@@ -25,7 +26,9 @@ constexpr std::array<double, 5> kGaussWeights = {0.11846344252809454, 0.23931433
                                                  0.11846344252809454};
 
 double speed(const Geom::Curve& curve, double t) {
-  return Geom::L2(curve.pointAndDerivatives(t, 1)[1]);
+  Point d[2];
+  derivatives_at(curve, t, 1, d);
+  return Geom::L2(d[1]);
 }
 
 /// ∫_a^b |B'(t)| dt by Gauss–Legendre.
@@ -84,11 +87,13 @@ struct LocalFrame {
 };
 
 LocalFrame frame_at(const Geom::Curve& curve, double t) {
-  std::vector<Point> d = curve.pointAndDerivatives(t, 3);
+  Point d[kMaxDerivatives + 1];
+  derivatives_at(curve, t, 3, d);
   double v = Geom::L2(d[1]);
   if (v < 1e-12 * (1.0 + Geom::L2(d[2]))) {  // degenerate handle: look just inside the segment
     const double tn = t < 0.5 ? std::min(t + 1e-4, 1.0) : std::max(t - 1e-4, 0.0);
-    std::vector<Point> dn = curve.pointAndDerivatives(tn, 3);
+    Point dn[kMaxDerivatives + 1];
+    derivatives_at(curve, tn, 3, dn);
     d[1] = dn[1];
     d[2] = dn[2];
     d[3] = dn[3];
@@ -354,6 +359,8 @@ bool Samples::point_along(std::size_t i, double offset, Point& out, std::size_t&
     // subtraction is exact too (Sterbenz) and gives the same value without the call.
     if (target >= length && target < 2 * length) {
       target -= length;
+    } else if (target < 0 && target > -length) {  // fmod would return it unchanged
+      target += length;
     } else if (target < 0 || target >= length) {
       target = std::fmod(target, length);
       if (target < 0) target += length;
