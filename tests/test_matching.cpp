@@ -73,3 +73,65 @@ TEST_CASE("matching is deterministic", "[matching]") {
   REQUIRE(again.size() == ms.size());
   for (std::size_t k = 0; k < ms.size(); ++k) CHECK((again[k].i_ == ms[k].i_ && again[k].j_ == ms[k].j_));
 }
+
+namespace {
+bool same_match(const Match& a, const Match& b) {
+  return a.i_ == b.i_ && a.j_ == b.j_ && a.type_ == b.type_ && a.transform_ == b.transform_ &&
+         a.scale_ == b.scale_ && a.reversed_ == b.reversed_ && a.corner_ == b.corner_;
+}
+
+/// For each sample of `now`, the sample of `before` with the same position in a run of equal
+/// positions, or −1.
+std::vector<long> twins(const Samples& now, const Samples& before) {
+  std::vector<long> out(now.size(), -1);
+  for (const SampleRun& r : now.runs_)
+    for (const SampleRun& o : before.runs_) {
+      if (o.size() != r.size()) continue;
+      bool equal = true;
+      for (std::size_t k = 0; k < r.size() && equal; ++k)
+        equal = now.x_[r.begin_ + k] == before.x_[o.begin_ + k] && now.y_[r.begin_ + k] == before.y_[o.begin_ + k];
+      if (!equal) continue;
+      for (std::size_t k = 0; k < r.size(); ++k) out[r.begin_ + k] = long(o.begin_ + k);
+      break;
+    }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("matching that reads an earlier pass gives exactly the matches of a full pass", "[matching]") {
+  // The first four curves are shared, in the same place in both scenes; the last differs. Rigid,
+  // mirrored and scaled copies and corners, so that every candidate list is read.
+  const Geom::PathVector drop = vecsym::testing::motif("drop").paths_ * Geom::Scale(100) * Geom::Translate(100, 100);
+  const Geom::PathVector bolt = vecsym::testing::motif("bolt").paths_ * Geom::Scale(100) * Geom::Translate(100, 400);
+  // A frame gives both scenes one size, so one sample spacing.
+  const Geom::PathVector frame(Geom::Path(Geom::Rect(0, 0, 1000, 1000)));
+  const std::vector<Geom::PathVector> shared = {frame, drop, drop * Geom::Scale(-1, 1) * Geom::Translate(500, 0),
+                                                drop * Geom::Scale(1.7) * Geom::Rotate(0.4) * Geom::Translate(300, 200)};
+  std::vector<Geom::PathVector> before_shapes = shared, now_shapes = shared;
+  before_shapes.push_back(bolt);
+  now_shapes.push_back(bolt * Geom::Rotate(2.0) * Geom::Translate(600, 500));
+  now_shapes.push_back(drop * Geom::Rotate(1.0) * Geom::Translate(700, 100));
+  const Samples before = sample(vecsym::test::make_scene(before_shapes));
+  const Samples now = sample(vecsym::test::make_scene(now_shapes));
+  REQUIRE(before.spacing_ == now.spacing_);
+  const std::vector<Match> earlier_matches = match(before);
+  EarlierMatch earlier{&before, &earlier_matches, twins(now, before)};
+  REQUIRE(std::count(earlier.same_.begin(), earlier.same_.end(), -1L) > 0);
+
+  const std::vector<Match> full = match(now);
+  for (int threads : {1, 2}) {
+    const std::vector<Match> read = match(now, {}, threads, earlier);
+    REQUIRE(read.size() == full.size());
+    for (std::size_t k = 0; k < full.size(); ++k) CHECK(same_match(read[k], full[k]));
+  }
+  // The outcomes really are read: marked in the earlier pass, the marks come through.
+  std::vector<Match> marked = earlier_matches;
+  for (Match& m : marked) m.reversed_ = !m.reversed_;
+  const EarlierMatch marked_earlier{&before, &marked, earlier.same_};
+  const std::vector<Match> read = match(now, {}, 1, marked_earlier);
+  REQUIRE(read.size() == full.size());
+  std::size_t flipped = 0;
+  for (std::size_t k = 0; k < full.size(); ++k) flipped += read[k].reversed_ != full[k].reversed_;
+  CHECK(flipped > 0);
+  CHECK(flipped < full.size());  // the pairs with the new curves are tested again
+}

@@ -276,6 +276,40 @@ void restore(Elements& elements, const JoinedScene& joined, const Samples& js, c
   }
 }
 
+/// The earlier matching of the original samples, for the joined scene's: the samples of each
+/// curve that no bridge changed are the original ones when every field of the run says so.
+EarlierMatch shared_runs(const JoinedScene& joined, const Samples& js, const Samples& original,
+                         const std::vector<Match>& matches) {
+  EarlierMatch out;
+  out.samples_ = &original;
+  out.matches_ = &matches;
+  out.same_.assign(js.size(), -1);
+  if (js.spacing_ != original.spacing_ || js.scale_.scene_size_ != original.scale_.scene_size_) return out;
+  std::map<std::size_t, std::uint32_t> original_run;  // curve -> its run in `original`
+  for (std::uint32_t r = 0; r < original.runs_.size(); ++r) original_run[original.runs_[r].curve_] = r;
+  for (const SampleRun& run : js.runs_) {
+    const std::vector<std::size_t>& pieces = joined.pieces_[run.curve_];
+    if (pieces.size() != 1) continue;
+    const auto found = original_run.find(pieces.front());
+    if (found == original_run.end()) continue;
+    const SampleRun& o = original.runs_[found->second];
+    if (o.size() != run.size() || o.closed_ != run.closed_ || o.length_ != run.length_) continue;
+    using Field = std::vector<double> Samples::*;
+    bool same = true;
+    for (std::size_t k = 0; k < run.size() && same; ++k) {
+      const std::size_t a = run.begin_ + k, b = o.begin_ + k;
+      for (Field field : {&Samples::x_, &Samples::y_, &Samples::nx_, &Samples::ny_, &Samples::curvature_,
+                                &Samples::curvature_slope_, &Samples::weight_, &Samples::arclen_, &Samples::turn_,
+                                &Samples::in_x_, &Samples::in_y_, &Samples::out_x_, &Samples::out_y_})
+        same = same && (js.*field)[a] == (original.*field)[b];
+      same = same && js.flags_[a] == original.flags_[b];
+    }
+    if (!same) continue;
+    for (std::size_t k = 0; k < run.size(); ++k) out.same_[run.begin_ + k] = long(o.begin_ + k);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<GapBridge> gap_bridges(const Samples& samples, const ElementOptions& options) {
@@ -303,7 +337,7 @@ Elements find_elements_across_gaps(const Scene& scene, const Samples& samples, c
   if (bridges.empty()) return find_elements(scene, samples, matches, eo, threads);
   const JoinedScene joined = join_gaps(scene, samples, bridges);
   const Samples js = sample(joined.scene_, options.sample_, threads);
-  const std::vector<Match> jm = match(js, options.match_, threads);
+  const std::vector<Match> jm = match(js, options.match_, threads, shared_runs(joined, js, samples, matches));
   Elements out = find_elements(joined.scene_, js, jm, eo, threads);
   restore(out, joined, js, scene, samples);
   return out;

@@ -55,13 +55,18 @@ class Matcher {
     half_ = std::clamp(o_.neighbourhood_ / 2, 1, 31);
   }
 
-  std::vector<Match> run(int threads) {
+  /// Classification, corner edges and the signature indices: what match_source() reads.
+  void prepare() {
     classify_samples();
     measure_edges();
     build_indices();
-    // The sources, in order (the random skipping is sequential), then matched in chunks whose
-    // results are concatenated in order: the same matches on any number of threads.
-    std::vector<std::uint32_t> sources;
+  }
+
+  /// The sources, in order (the random skipping is sequential): curvature-driven random
+  /// skipping (§4.3) keeps a sample with probability ~ normalised curvature, never skipping
+  /// more than max_skip_ in a row. Corners are rare and always kept.
+  std::vector<std::uint32_t> sources() const {
+    std::vector<std::uint32_t> out;
     std::mt19937_64 rng(o_.seed_);
     for (const SampleRun& run : s_.runs_) {
       int skipped = 0;
@@ -69,17 +74,38 @@ class Matcher {
       const bool short_run = run.size() < std::size_t(2 * o_.neighbourhood_);
       for (std::size_t i = run.begin_; i < run.end_; ++i) {
         if (!usable_[i]) continue;
-        // Curvature-driven random skipping (§4.3): keep with probability ~ normalised curvature,
-        // never more than max_skip_ in a row. Corners are rare and always kept.
         const double r = uniform01(rng);
         if (!short_run && !corner_[i] && r > keep_probability(i) && skipped < o_.max_skip_) {
           ++skipped;
           continue;
         }
         skipped = 0;
-        sources.push_back(static_cast<std::uint32_t>(i));
+        out.push_back(static_cast<std::uint32_t>(i));
       }
     }
+    return out;
+  }
+
+  /// Takes the outcomes of the pairs `earlier` tested from it (EarlierMatch); `earlier` must be
+  /// prepared and outlive run().
+  void reuse(const Matcher& earlier, const std::vector<Match>& matches, const std::vector<long>& same) {
+    for (std::size_t k = 1; k < matches.size(); ++k)
+      if (matches[k].i_ < matches[k - 1].i_) return;  // not in source order: nothing to read
+    earlier_ = &earlier;
+    earlier_matches_ = &matches;
+    same_ = &same;
+    earlier_first_.assign(earlier.s_.size() + 1, 0);
+    for (const Match& m : matches) ++earlier_first_[m.i_ + 1];
+    for (std::size_t k = 1; k < earlier_first_.size(); ++k) earlier_first_[k] += earlier_first_[k - 1];
+    earlier_source_.assign(earlier.s_.size(), 0);
+    for (std::uint32_t i : earlier.sources()) earlier_source_[i] = 1;
+  }
+
+  std::vector<Match> run(int threads) {
+    prepare();
+    const std::vector<std::uint32_t> sources = this->sources();
+    // Matched in chunks whose results are concatenated in order: the same matches on any
+    // number of threads.
     const std::size_t chunks = (sources.size() + kChunk - 1) / kChunk;
     std::vector<std::vector<Match>> found(chunks);
     parallel_for(chunks, threads, [&](std::size_t c) {
@@ -109,6 +135,18 @@ class Matcher {
   double kappa_ref_ = 1.0;
   /// Corners: arc length to the previous and the next corner of the run (0 when there is none).
   std::vector<std::pair<double, double>> edge_;
+  /// An earlier pass to read outcomes from (reuse()): its matcher and matches, the twin of each
+  /// sample there (or −1), where each of its sources' matches begin, and which were sources.
+  const Matcher* earlier_ = nullptr;
+  const std::vector<Match>* earlier_matches_ = nullptr;
+  const std::vector<long>* same_ = nullptr;
+  std::vector<std::size_t> earlier_first_;
+  std::vector<char> earlier_source_;
+
+  /// The three candidate lists of a source (§4.3): by curvature for the rigid spaces, by the
+  /// slope signature for scaling, by turning angle for a corner (rigid and scaled).
+  enum List { kByCurvature, kBySlope, kByTurn, kLists };
+  using Lists = std::array<std::vector<std::uint32_t>, kLists>;
 
   void measure_edges() {
     edge_.assign(s_.size(), {0.0, 0.0});
@@ -229,32 +267,82 @@ class Matcher {
     return out;
   }
 
-  void match_source(std::uint32_t i, std::vector<Match>& out) const {
+  Lists candidate_lists(std::uint32_t i) const {
+    Lists lists;
     const double eps_s = o_.signature_tolerance_;
     if (corner_[i]) {
       const double t = std::abs(s_.turn_[i]);
       const double tol = eps_s * t;
-      for (std::uint32_t j : candidates(by_turn_, t, t - tol, t + tol)) {
-        try_pair(i, j, 1.0, out);
-        if (o_.scaling_) try_corner_scaling(i, j, out);
-      }
-      return;
+      lists[kByTurn] = candidates(by_turn_, t, t - tol, t + tol);
+      return lists;
     }
     const double k = std::abs(s_.curvature_[i]) * size_;
     // Dimensionless: relative to the curvature itself, plus a floor of ε_s/scene_size.
     const double tol = eps_s * k + eps_s;
     if (o_.reflection_ || o_.rotation_ || o_.translation_)
-      for (std::uint32_t j : candidates(by_curvature_, k, k - tol, k + tol)) try_pair(i, j, 1.0, out);
+      lists[kByCurvature] = candidates(by_curvature_, k, k - tol, k + tol);
     if (o_.scaling_) {
-      // q_j is the larger copy: |κ_j| = |κ_i| / s with s in (1 + tolerance, max_scale].
+      // q_j is the larger copy: |κ_j| = |κ_i| / s; the slope signature is similarity invariant.
       const double ki = std::abs(s_.curvature_[i]);
       const double sigma = std::abs(s_.curvature_slope_[i]) / (ki * ki);
       const double stol = 2 * eps_s * sigma + eps_s;
-      for (std::uint32_t j : candidates(by_slope_, sigma, sigma - stol, sigma + stol)) {
-        const double scale = ki / std::abs(s_.curvature_[j]);
-        if (scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_)
-          try_pair(i, j, scale, out);
+      lists[kBySlope] = candidates(by_slope_, sigma, sigma - stol, sigma + stol);
+    }
+    return lists;
+  }
+
+  /// What the earlier pass (reuse()) knows of source i: its twin there, and the twin's candidate
+  /// lists, sorted; twin −1 when the twin was no source there (or there is none).
+  struct Earlier {
+    long twin_ = -1;
+    Lists lists_;
+  };
+  Earlier earlier_of(std::uint32_t i) const {
+    Earlier e;
+    if (!earlier_ || (*same_)[i] < 0 || !earlier_source_[std::size_t((*same_)[i])]) return e;
+    e.twin_ = (*same_)[i];
+    e.lists_ = earlier_->candidate_lists(std::uint32_t(e.twin_));
+    for (auto& list : e.lists_) std::sort(list.begin(), list.end());
+    return e;
+  }
+
+  /// When the earlier pass tested the pair (i, j) from list `list`, appends its outcome for the
+  /// rigid (scaled false) or the scaling hypotheses, renamed to i and j, and returns true. The
+  /// test reads only the two samples' runs, which are the same there: so is its outcome.
+  bool reused(const Earlier& e, List list, std::uint32_t i, std::uint32_t j, bool scaled,
+              std::vector<Match>& out) const {
+    if (e.twin_ < 0 || (*same_)[j] < 0) return false;
+    const auto twin_j = std::uint32_t((*same_)[j]);
+    const auto& tried = e.lists_[list];
+    if (!std::binary_search(tried.begin(), tried.end(), twin_j)) return false;
+    const std::vector<Match>& matches = *earlier_matches_;
+    for (std::size_t k = earlier_first_[std::size_t(e.twin_)]; k < earlier_first_[std::size_t(e.twin_) + 1]; ++k) {
+      const Match& m = matches[k];
+      if (m.j_ != twin_j || (m.type_ == SymmetryType::kScaling) != scaled) continue;
+      out.push_back(m);
+      out.back().i_ = i;
+      out.back().j_ = j;
+    }
+    return true;
+  }
+
+  void match_source(std::uint32_t i, std::vector<Match>& out) const {
+    const Lists lists = candidate_lists(i);
+    const Earlier e = earlier_of(i);
+    if (corner_[i]) {
+      for (std::uint32_t j : lists[kByTurn]) {
+        if (!reused(e, kByTurn, i, j, false, out)) try_pair(i, j, 1.0, out);
+        if (o_.scaling_ && !reused(e, kByTurn, i, j, true, out)) try_corner_scaling(i, j, out);
       }
+      return;
+    }
+    for (std::uint32_t j : lists[kByCurvature])
+      if (!reused(e, kByCurvature, i, j, false, out)) try_pair(i, j, 1.0, out);
+    const double ki = std::abs(s_.curvature_[i]);
+    for (std::uint32_t j : lists[kBySlope]) {
+      if (reused(e, kBySlope, i, j, true, out)) continue;
+      const double scale = ki / std::abs(s_.curvature_[j]);
+      if (scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_) try_pair(i, j, scale, out);
     }
   }
 
@@ -487,6 +575,18 @@ class Matcher {
 std::vector<Match> match(const Samples& samples, const MatchOptions& options, int threads) {
   if (samples.size() == 0) return {};
   return Matcher(samples, options).run(threads);
+}
+
+std::vector<Match> match(const Samples& samples, const MatchOptions& options, int threads,
+                         const EarlierMatch& earlier) {
+  if (samples.size() == 0) return {};
+  Matcher matcher(samples, options);
+  if (!earlier.samples_ || !earlier.matches_ || earlier.same_.size() != samples.size())
+    return matcher.run(threads);
+  Matcher before(*earlier.samples_, options);
+  before.prepare();
+  matcher.reuse(before, *earlier.matches_, earlier.same_);
+  return matcher.run(threads);
 }
 
 }  // namespace vecsym

@@ -52,4 +52,21 @@ struct MatchOptions {
 /// `threads`: sources are matched in chunks on that many threads; the result is the same.
 std::vector<Match> match(const Samples& samples, const MatchOptions& options = {}, int threads = 1);
 
+/// An earlier match() with the same options of samples that share whole runs with the ones
+/// being matched (the scene with its gaps bridged keeps every curve no bridge touches, gaps.h).
+/// same_[k] is the sample of *samples_ that sample k equals in every field, its whole run
+/// likewise, or −1.
+struct EarlierMatch {
+  const Samples* samples_ = nullptr;
+  const std::vector<Match>* matches_ = nullptr;
+  std::vector<long> same_;
+};
+
+/// match(samples, options, threads), reading the outcome of each pair of shared samples that
+/// the earlier pass tested from its matches instead of testing it again: the test reads only
+/// the two samples' runs (§4.3), so the outcome is the same. The result is exactly that of
+/// match(samples, options, threads).
+std::vector<Match> match(const Samples& samples, const MatchOptions& options, int threads,
+                         const EarlierMatch& earlier);
+
 }  // namespace vecsym
