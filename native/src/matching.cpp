@@ -500,40 +500,37 @@ class Matcher {
       fit = fit_similarity({f.data(), used}, {to.data(), used}, h.mirrored_, with_scale);
       return fit.ok_;
     };
-    // The best of 7 phases a quarter spacing apart, coarse to fine: the three at −½, 0, ½, then
-    // the two next to the best of those. On an error that has one minimum over the phases (the
-    // common case) that is the best of all 7, in 5 fits instead of 7. Both neighbours of the
-    // best are then fitted already, unless it lies at an end (−¾ or ¾), for the parabola.
-    constexpr std::array<double, 7> kPhases = {-0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75};
-    constexpr double kUnfitted = -1.0;
-    std::array<double, 7> rms;
-    rms.fill(kUnfitted);
+    // The phase: the three at −½, 0 and ½ spacing, then the vertex of the parabola through their
+    // squared errors (the targets move linearly with the phase, so the least-squares error is
+    // close to quadratic in it), within ±¾. Where that parabola does not open upwards or a
+    // phase fails, the quarter phases next to the best of the three are tried instead.
+    constexpr std::array<double, 3> kCoarse = {-0.5, 0.0, 0.5};
+    std::array<double, 3> sq;
     TransformFit best;
-    int best_k = -1;
-    auto try_phase = [&](int k) {
-      if (k < 0 || k >= int(kPhases.size()) || rms[std::size_t(k)] != kUnfitted) return;
-      TransformFit fit;
-      rms[std::size_t(k)] = evaluate(kPhases[std::size_t(k)] * step, fit) ? fit.rms_ : 1e300;
-      if (rms[std::size_t(k)] < 1e300 && (best_k < 0 || rms[std::size_t(k)] < best.rms_ ||
-                                          (rms[std::size_t(k)] == best.rms_ && k < best_k))) {
-        best = fit;
-        best_k = k;
-      }
+    bool found = false;
+    auto consider = [&](const TransformFit& fit) {
+      if (!found || fit.rms_ < best.rms_) best = fit;
+      found = true;
     };
-    for (int k : {1, 3, 5}) try_phase(k);
-    const int coarse = best_k;
-    if (coarse >= 0) {
-      try_phase(coarse - 1);
-      try_phase(coarse + 1);
+    int best_k = -1;
+    for (int k = 0; k < 3; ++k) {
+      TransformFit fit;
+      sq[std::size_t(k)] = -1.0;
+      if (!evaluate(kCoarse[std::size_t(k)] * step, fit)) continue;
+      sq[std::size_t(k)] = fit.rms_ * fit.rms_;
+      if (!found || fit.rms_ < best.rms_) best_k = k;
+      consider(fit);
     }
-    if (best_k < 0) return false;
-    if (best_k > 0 && best_k + 1 < int(kPhases.size())) {  // parabolic refinement of the phase
-      const double r0 = rms[std::size_t(best_k - 1)], r1 = rms[std::size_t(best_k)], r2 = rms[std::size_t(best_k + 1)];
-      const double denom = r0 - 2 * r1 + r2;
-      if (denom > 0) {
-        const double shift = 0.5 * (r0 - r2) / denom;
+    if (!found) return false;
+    const double denom = sq[0] - 2 * sq[1] + sq[2];
+    if (sq[0] >= 0 && sq[1] >= 0 && sq[2] >= 0 && denom > 0) {
+      const double vertex = std::clamp(0.25 * (sq[0] - sq[2]) / denom, -0.75, 0.75);
+      TransformFit fit;
+      if (evaluate(vertex * step, fit)) consider(fit);
+    } else {
+      for (double phase : {kCoarse[std::size_t(best_k)] - 0.25, kCoarse[std::size_t(best_k)] + 0.25}) {
         TransformFit fit;
-        if (evaluate((kPhases[best_k] + 0.25 * shift) * step, fit) && fit.rms_ < best.rms_) best = fit;
+        if (evaluate(phase * step, fit)) consider(fit);
       }
     }
     if (best.max_error_ >= eps_ * h.scale_) return false;
