@@ -576,19 +576,30 @@ class Detector {
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t x, std::size_t y) { return strength(in[x]) > strength(in[y]); });
     std::vector<char> keep(in.size(), 1);
+    const double near2 = 4 * tight_ * tight_;  // (2 · tight)², squared: no square roots here
+    std::vector<Point> mapped;
     for (std::size_t a = 0; a < order.size(); ++a) {
       const Candidate& c = in[order[a]];
+      double total = 0.0;
+      mapped.clear();
+      for (std::uint32_t i : c.a_) {
+        total += s_.weight_[i];
+        mapped.push_back(transformed(s_.point(i), c.transform_));
+      }
+      if (!(total > 0)) continue;
+      // Agreement on 0.8 of the weight is out of reach once more than 0.2 disagrees (with a
+      // margin far above the rounding of the sums): most pairs differ from the first sample on.
+      const double out_of_reach = (0.2 + 1e-9) * total;
       for (std::size_t b = 0; b < a && keep[order[a]]; ++b) {
         if (!keep[order[b]]) continue;
         const Candidate& k = in[order[b]];
-        double agree = 0.0, total = 0.0;
-        const double near2 = 4 * tight_ * tight_;  // (2 · tight)², squared: no square roots here
-        for (std::uint32_t i : c.a_) {
-          total += s_.weight_[i];
-          const Point d = s_.point(i) * c.transform_ - s_.point(i) * k.transform_;
-          if (Geom::dot(d, d) < near2) agree += s_.weight_[i];
+        double agree = 0.0, disagree = 0.0;
+        for (std::size_t n = 0; n < c.a_.size() && disagree <= out_of_reach; ++n) {
+          const std::uint32_t i = c.a_[n];
+          const Point d = mapped[n] - transformed(s_.point(i), k.transform_);
+          (Geom::dot(d, d) < near2 ? agree : disagree) += s_.weight_[i];
         }
-        if (total > 0 && agree >= 0.8 * total) keep[order[a]] = 0;
+        if (disagree <= out_of_reach && agree >= 0.8 * total) keep[order[a]] = 0;
       }
     }
     std::vector<Candidate> out;
