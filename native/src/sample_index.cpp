@@ -41,8 +41,15 @@ SampleIndex::SampleIndex(const Samples& samples) : s_(samples) {
   }
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   items_.resize(n);
+  item_x_.resize(n);
+  item_y_.resize(n);
   std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) items_[fill[cell_index[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t at = fill[cell_index[i]]++;
+    items_[at] = static_cast<std::uint32_t>(i);
+    item_x_[at] = samples.x_[i];
+    item_y_[at] = samples.y_[i];
+  }
 }
 
 namespace {
@@ -72,23 +79,22 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
   std::array<std::pair<double, std::uint32_t>, kCandidates> near;
   std::size_t count = 0;
   const double reach2 = reach * reach;
-  for (long cy = cy0; cy <= cy1; ++cy)
-    for (long cx = cx0; cx <= cx1; ++cx) {
-      const std::size_t c = std::size_t(cy * nx_ + cx);
-      for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
-        const std::uint32_t j = items_[k];
-        const double dx = s_.x_[j] - qx, dy = s_.y_[j] - qy;
-        const std::pair<double, std::uint32_t> entry(dx * dx + dy * dy, j);
-        if (!(entry.first < reach2)) continue;
-        if (count == kCandidates && !(entry < near[kCandidates - 1])) continue;
-        std::size_t at = count < kCandidates ? count++ : kCandidates - 1;
-        while (at > 0 && entry < near[at - 1]) {
-          near[at] = near[at - 1];
-          --at;
-        }
-        near[at] = entry;
+  // The cells cx0..cx1 of a row are consecutive in items_: one stretch per row.
+  for (long cy = cy0; cy <= cy1; ++cy) {
+    const std::size_t row = std::size_t(cy * nx_);
+    for (std::uint32_t k = start_[row + std::size_t(cx0)]; k < start_[row + std::size_t(cx1) + 1]; ++k) {
+      const double dx = item_x_[k] - qx, dy = item_y_[k] - qy;
+      const std::pair<double, std::uint32_t> entry(dx * dx + dy * dy, items_[k]);
+      if (!(entry.first < reach2)) continue;
+      if (count == kCandidates && !(entry < near[kCandidates - 1])) continue;
+      std::size_t at = count < kCandidates ? count++ : kCandidates - 1;
+      while (at > 0 && entry < near[at - 1]) {
+        near[at] = near[at - 1];
+        --at;
       }
+      near[at] = entry;
     }
+  }
   const Point n = transformed_direction(s_.normal(i), t);
   const double nlen = std::sqrt(Geom::dot(n, n));
   const Point unit_n = nlen > 0 ? n / nlen : n;

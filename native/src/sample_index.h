@@ -36,6 +36,7 @@ class SampleIndex {
   long nx_ = 0, ny_ = 0;           ///< cells per row, rows
   std::vector<std::uint32_t> start_;  ///< per cell: first entry in items_ (size nx·ny + 1)
   std::vector<std::uint32_t> items_;  ///< sample indices grouped by cell, ascending within a cell
+  std::vector<double> item_x_, item_y_;  ///< their positions, in the same order (read in sequence)
   /// Cell coordinate of x along one axis of `cells` cells, clamped to [−1, cells] (outside).
   long cell_of(double x, double origin, long cells) const {
     const double c = std::floor((x - origin) * inv_cell_);

@@ -332,19 +332,6 @@ void sample_path(const Geom::Path& path, bool closed_flag, std::size_t curve_ind
 
 }  // namespace
 
-long Samples::neighbour(std::size_t i, long k) const {
-  const SampleRun& run = runs_[run_[i]];
-  const long n = static_cast<long>(run.size());
-  long pos = static_cast<long>(i - run.begin_) + k;
-  if (run.closed_) {
-    pos %= n;
-    if (pos < 0) pos += n;
-  } else if (pos < 0 || pos >= n) {
-    return -1;
-  }
-  return static_cast<long>(run.begin_) + pos;
-}
-
 bool Samples::point_along(std::size_t i, double offset, Point& out) const {
   std::size_t from = i;
   return point_along(i, offset, out, from);

@@ -55,7 +55,19 @@ struct Samples {
   Point tangent_in(std::size_t i) const { return {in_x_[i], in_y_[i]}; }
   Point tangent_out(std::size_t i) const { return {out_x_[i], out_y_[i]}; }
   /// Neighbour k steps along the run of sample i (wrapping on closed runs); -1 when off the end.
-  long neighbour(std::size_t i, long k) const;
+  /// Inline: every neighbourhood test and patch walk asks for it.
+  long neighbour(std::size_t i, long k) const {
+    const SampleRun& run = runs_[run_[i]];
+    const long n = static_cast<long>(run.size());
+    long pos = static_cast<long>(i - run.begin_) + k;
+    if (run.closed_) {
+      pos %= n;
+      if (pos < 0) pos += n;
+    } else if (pos < 0 || pos >= n) {
+      return -1;
+    }
+    return static_cast<long>(run.begin_) + pos;
+  }
   /// Position on the run of sample i at arc distance `offset` from it (negative: backwards),
   /// by cubic Hermite interpolation between samples (positions and tangents). Wraps on closed
   /// runs; false when it falls off an open run. Used to resample a curve at d_s·s (§4.3).
