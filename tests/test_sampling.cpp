@@ -115,3 +115,45 @@ TEST_CASE("sampling is invariant under rigid motion and start point", "[sampling
     for (std::size_t k = 0; k < pa.size(); ++k) CHECK(Geom::L2(pa[k] - pb[k]) < 1e-6);
   }
 }
+
+TEST_CASE("sampling that copies recurring curves gives exactly the samples of a full pass", "[sampling]") {
+  // Both scenes share the frame (so one size and spacing) and two curves, at other indices.
+  const Geom::PathVector frame(Geom::Path(Geom::Rect(0, 0, 1000, 1000)));
+  const Geom::PathVector wave = parse_path("M 100 500 C 200 300 300 700 400 500 S 600 300 700 500");
+  const Geom::PathVector ring = parse_path("M 500 200 A 80 80 0 1 0 660 200 A 80 80 0 1 0 500 200 Z");
+  const Scene before = make_scene({frame, wave, ring});
+  const Scene now = make_scene({frame, parse_path("M 100 100 L 300 150 L 200 300"), ring, wave});
+  const Samples earlier_samples = sample(before);
+  const Samples full = sample(now);
+  EarlierSamples earlier{&earlier_samples, {0, -1, 2, 1}};
+  for (int threads : {1, 2}) {
+    const Samples copied = sample(now, {}, threads, earlier);
+    REQUIRE(copied.size() == full.size());
+    CHECK(copied.x_ == full.x_);
+    CHECK(copied.y_ == full.y_);
+    CHECK(copied.nx_ == full.nx_);
+    CHECK(copied.curvature_ == full.curvature_);
+    CHECK(copied.curvature_slope_ == full.curvature_slope_);
+    CHECK(copied.weight_ == full.weight_);
+    CHECK(copied.arclen_ == full.arclen_);
+    CHECK(copied.turn_ == full.turn_);
+    CHECK(copied.out_y_ == full.out_y_);
+    CHECK(copied.flags_ == full.flags_);
+    CHECK(copied.run_ == full.run_);
+    REQUIRE(copied.runs_.size() == full.runs_.size());
+    for (std::size_t r = 0; r < full.runs_.size(); ++r) {
+      CHECK(copied.runs_[r].begin_ == full.runs_[r].begin_);
+      CHECK(copied.runs_[r].end_ == full.runs_[r].end_);
+      CHECK(copied.runs_[r].curve_ == full.runs_[r].curve_);
+      CHECK(copied.runs_[r].closed_ == full.runs_[r].closed_);
+      CHECK(copied.runs_[r].length_ == full.runs_[r].length_);
+    }
+  }
+  // The runs really are copied: a mark in the earlier samples comes through, on its curve only.
+  Samples marked = earlier_samples;
+  for (double& w : marked.weight_) w += 1.0;
+  const Samples copied = sample(now, {}, 1, EarlierSamples{&marked, earlier.run_of_curve_});
+  for (std::size_t r = 0; r < full.runs_.size(); ++r)
+    for (std::size_t k = full.runs_[r].begin_; k < full.runs_[r].end_; ++k)
+      CHECK((copied.weight_[k] != full.weight_[k]) == (full.runs_[r].curve_ != 1));
+}

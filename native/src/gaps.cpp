@@ -55,6 +55,13 @@ double bridge_cost(const EndPoint& a, const EndPoint& b, double max_distance, do
 /// Lexicographic order of points: breaks ties without looking at drawing order.
 bool point_less(Point a, Point b) { return std::tie(a[Geom::X], a[Geom::Y]) < std::tie(b[Geom::X], b[Geom::Y]); }
 
+/// Per scene curve (of `curves`), its run in `samples`, or −1 (a curve with no samples).
+std::vector<long> run_of_curves(const Samples& samples, std::size_t curves) {
+  std::vector<long> out(curves, -1);
+  for (std::uint32_t r = 0; r < samples.runs_.size(); ++r) out[samples.runs_[r].curve_] = long(r);
+  return out;
+}
+
 }  // namespace
 
 std::vector<GapBridge> find_gap_bridges(const Samples& samples, double max_distance, double max_angle_deg) {
@@ -120,8 +127,7 @@ JoinedScene join_gaps(const Scene& scene, const Samples& samples, const std::vec
     partner[{b.a_.run_, b.a_.at_end_}] = b.b_;
     partner[{b.b_.run_, b.b_.at_end_}] = b.a_;
   }
-  std::vector<long> run_of(scene.curves_.size(), -1);
-  for (std::uint32_t r = 0; r < samples.runs_.size(); ++r) run_of[samples.runs_[r].curve_] = long(r);
+  const std::vector<long> run_of = run_of_curves(samples, scene.curves_.size());
   auto bridged = [&](std::uint32_t r) { return partner.count({r, false}) + partner.count({r, true}) > 0; };
 
   JoinedScene out;
@@ -209,8 +215,7 @@ void restore(Elements& elements, const JoinedScene& joined, const Samples& js, c
   std::vector<std::pair<BPoint, std::uint32_t>> points;
   for (std::uint32_t k = 0; k < original.size(); ++k) points.emplace_back(BPoint(original.x_[k], original.y_[k]), k);
   const bgi::rtree<std::pair<BPoint, std::uint32_t>, bgi::rstar<16>> tree(points.begin(), points.end());
-  std::vector<long> run_of(scene.curves_.size(), -1);
-  for (std::uint32_t r = 0; r < original.runs_.size(); ++r) run_of[original.runs_[r].curve_] = long(r);
+  const std::vector<long> run_of = run_of_curves(original, scene.curves_.size());
 
   for (Element& e : elements.elements_) {
     std::map<std::uint32_t, std::vector<std::size_t>> per_run;  // original run -> its samples in e
@@ -276,23 +281,39 @@ void restore(Elements& elements, const JoinedScene& joined, const Samples& js, c
   }
 }
 
-/// The earlier matching of the original samples, for the joined scene's: the samples of each
-/// curve that no bridge changed are the original ones when every field of the run says so.
-EarlierMatch shared_runs(const JoinedScene& joined, const Samples& js, const Samples& original,
+/// The original samples, for sampling the joined scene: the runs of the curves it keeps as they were.
+EarlierSamples recurring_curves(const JoinedScene& joined, const Scene& scene, const Samples& original) {
+  EarlierSamples out;
+  out.samples_ = &original;
+  const std::vector<long> run_of = run_of_curves(original, scene.curves_.size());
+  for (std::size_t c = 0; c < joined.scene_.curves_.size(); ++c) {
+    const std::vector<std::size_t>& pieces = joined.pieces_[c];
+    const SceneCurve& now = joined.scene_.curves_[c];
+    long run = -1;
+    if (pieces.size() == 1) {
+      const SceneCurve& before = scene.curves_[pieces.front()];
+      if (now.closed_ == before.closed_ && now.path_ == before.path_) run = run_of[pieces.front()];
+    }
+    out.run_of_curve_.push_back(run);
+  }
+  return out;
+}
+
+/// The earlier matching of the original samples (of a scene of `curves` curves), for the joined
+/// scene's: the samples of each curve that no bridge changed are the original ones when every
+/// field of the run says so.
+EarlierMatch shared_runs(const JoinedScene& joined, const Samples& js, std::size_t curves, const Samples& original,
                          const std::vector<Match>& matches) {
   EarlierMatch out;
   out.samples_ = &original;
   out.matches_ = &matches;
   out.same_.assign(js.size(), -1);
   if (js.spacing_ != original.spacing_ || js.scale_.scene_size_ != original.scale_.scene_size_) return out;
-  std::map<std::size_t, std::uint32_t> original_run;  // curve -> its run in `original`
-  for (std::uint32_t r = 0; r < original.runs_.size(); ++r) original_run[original.runs_[r].curve_] = r;
+  const std::vector<long> run_of = run_of_curves(original, curves);
   for (const SampleRun& run : js.runs_) {
     const std::vector<std::size_t>& pieces = joined.pieces_[run.curve_];
-    if (pieces.size() != 1) continue;
-    const auto found = original_run.find(pieces.front());
-    if (found == original_run.end()) continue;
-    const SampleRun& o = original.runs_[found->second];
+    if (pieces.size() != 1 || run_of[pieces.front()] < 0) continue;
+    const SampleRun& o = original.runs_[std::size_t(run_of[pieces.front()])];
     if (o.size() != run.size() || o.closed_ != run.closed_ || o.length_ != run.length_) continue;
     using Field = std::vector<double> Samples::*;
     bool same = true;
@@ -336,8 +357,8 @@ Elements find_elements_across_gaps(const Scene& scene, const Samples& samples, c
   const int threads = effective_threads(options.threads_);
   if (bridges.empty()) return find_elements(scene, samples, matches, eo, threads);
   const JoinedScene joined = join_gaps(scene, samples, bridges);
-  const Samples js = sample(joined.scene_, options.sample_, threads);
-  const std::vector<Match> jm = match(js, options.match_, threads, shared_runs(joined, js, samples, matches));
+  const Samples js = sample(joined.scene_, options.sample_, threads, recurring_curves(joined, scene, samples));
+  const std::vector<Match> jm = match(js, options.match_, threads, shared_runs(joined, js, scene.curves_.size(), samples, matches));
   Elements out = find_elements(joined.scene_, js, jm, eo, threads);
   restore(out, joined, js, scene, samples);
   return out;

@@ -437,36 +437,47 @@ void sample_curve(const Geom::Path& path, std::size_t curve_index, double spacin
 
 namespace {
 
-/// Appends `part` (the samples of some curves, indexed from 0) to `out`.
-void append(Samples& out, Samples&& part) {
+/// Appends run `r` of `from` to `out` as a run of scene curve `curve`.
+void copy_run(const Samples& from, std::size_t r, std::size_t curve, Samples& out) {
+  SampleRun run = from.runs_[r];
+  const auto at = static_cast<std::uint32_t>(out.runs_.size());
+  auto extend = [&](auto& to, const auto& source) {
+    to.insert(to.end(), source.begin() + long(run.begin_), source.begin() + long(run.end_));
+  };
   const std::size_t offset = out.size();
-  const auto run_offset = static_cast<std::uint32_t>(out.runs_.size());
-  auto extend = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
-  extend(out.x_, part.x_);
-  extend(out.y_, part.y_);
-  extend(out.nx_, part.nx_);
-  extend(out.ny_, part.ny_);
-  extend(out.curvature_, part.curvature_);
-  extend(out.curvature_slope_, part.curvature_slope_);
-  extend(out.weight_, part.weight_);
-  extend(out.arclen_, part.arclen_);
-  extend(out.turn_, part.turn_);
-  extend(out.in_x_, part.in_x_);
-  extend(out.in_y_, part.in_y_);
-  extend(out.out_x_, part.out_x_);
-  extend(out.out_y_, part.out_y_);
-  extend(out.flags_, part.flags_);
-  for (std::uint32_t r : part.run_) out.run_.push_back(r + run_offset);
-  for (SampleRun run : part.runs_) {
-    run.begin_ += offset;
-    run.end_ += offset;
-    out.runs_.push_back(run);
-  }
+  extend(out.x_, from.x_);
+  extend(out.y_, from.y_);
+  extend(out.nx_, from.nx_);
+  extend(out.ny_, from.ny_);
+  extend(out.curvature_, from.curvature_);
+  extend(out.curvature_slope_, from.curvature_slope_);
+  extend(out.weight_, from.weight_);
+  extend(out.arclen_, from.arclen_);
+  extend(out.turn_, from.turn_);
+  extend(out.in_x_, from.in_x_);
+  extend(out.in_y_, from.in_y_);
+  extend(out.out_x_, from.out_x_);
+  extend(out.out_y_, from.out_y_);
+  extend(out.flags_, from.flags_);
+  out.run_.insert(out.run_.end(), run.size(), at);
+  run.end_ = offset + run.size();
+  run.begin_ = offset;
+  run.curve_ = curve;
+  out.runs_.push_back(run);
+}
+
+/// Appends `part` (the samples of some curves, indexed from 0, every sample in a run) to `out`.
+void append(Samples& out, const Samples& part) {
+  for (std::size_t r = 0; r < part.runs_.size(); ++r) copy_run(part, r, part.runs_[r].curve_, out);
 }
 
 }  // namespace
 
 Samples sample(const Scene& scene, const SampleOptions& options, int threads) {
+  return sample(scene, options, threads, EarlierSamples{});
+}
+
+Samples sample(const Scene& scene, const SampleOptions& options, int threads, const EarlierSamples& earlier) {
   Samples out;
   out.scale_.scene_size_ = scene.size_;
   if (!(scene.size_ > 0) || !std::isfinite(scene.size_)) return out;
@@ -490,12 +501,18 @@ Samples sample(const Scene& scene, const SampleOptions& options, int threads) {
   if (options.max_samples_ > 0 && total / spacing > double(options.max_samples_))
     spacing = total / double(options.max_samples_);
   out.spacing_ = spacing;
+  const bool reuse = earlier.samples_ && earlier.run_of_curve_.size() == n && earlier.samples_->spacing_ == spacing &&
+                     earlier.samples_->scale_.scene_size_ == scene.size_;
   std::vector<Samples> parts(chunks);
   parallel_for(chunks, threads, [&](std::size_t c) {
-    for (std::size_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k)
-      sample_path(scene.curves_[k].path_, scene.curves_[k].closed_, k, spacing, options, scene.size_, parts[c]);
+    for (std::size_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k) {
+      if (reuse && earlier.run_of_curve_[k] >= 0)
+        copy_run(*earlier.samples_, std::size_t(earlier.run_of_curve_[k]), k, parts[c]);
+      else
+        sample_path(scene.curves_[k].path_, scene.curves_[k].closed_, k, spacing, options, scene.size_, parts[c]);
+    }
   });
-  for (Samples& part : parts) append(out, std::move(part));
+  for (const Samples& part : parts) append(out, part);
   return out;
 }
 

@@ -97,6 +97,19 @@ struct SampleOptions {
 /// samples do not depend on it.
 Samples sample(const Scene& scene, const SampleOptions& options = {}, int threads = 1);
 
+/// The samples of an earlier sample() of curves that recur in the scene being sampled (the scene
+/// with its gaps bridged keeps every curve no bridge touches, gaps.h): run_of_curve_[c] is the
+/// run of *samples_ sampled from a curve equal to curve c (same path, same closure), or −1.
+struct EarlierSamples {
+  const Samples* samples_ = nullptr;
+  std::vector<long> run_of_curve_;
+};
+
+/// sample(scene, options, threads), copying the runs of recurring curves from the earlier
+/// samples instead of sampling them again when the spacing and scene size are theirs (a curve's
+/// samples depend on nothing else): the result is exactly that of sample(scene, options, threads).
+Samples sample(const Scene& scene, const SampleOptions& options, int threads, const EarlierSamples& earlier);
+
 /// Samples of one curve at an explicit spacing (used when a scaled copy must be resampled at
 /// d_s·s, paper §4.3 "Scaling"). Appends to `out` as one run for `curve_index`.
 void sample_curve(const Geom::Path& path, std::size_t curve_index, double spacing,
