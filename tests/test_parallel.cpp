@@ -57,6 +57,24 @@ TEST_CASE("parallel_for: every task runs exactly once, on any number of threads"
   CHECK(none == 0);
 }
 
+TEST_CASE("parallel_for_chunks: the chunks cover every index once, in order within a chunk") {
+  for (std::size_t count : {0u, 1u, 31u, 32u, 33u, 100u})
+    for (int threads : {1, 2, 3}) {
+      INFO("count " << count << ", threads " << threads);
+      std::vector<int> seen(count, 0);
+      std::vector<std::pair<std::size_t, std::size_t>> spans(chunk_count(count, 32));
+      parallel_for_chunks(count, 32, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+        spans[c] = {begin, end};
+        for (std::size_t k = begin; k < end; ++k) ++seen[k];
+      });
+      CHECK(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+      for (std::size_t c = 0; c < spans.size(); ++c) {
+        CHECK(spans[c].first == c * 32);
+        CHECK(spans[c].second == std::min(count, (c + 1) * 32));
+      }
+    }
+}
+
 TEST_CASE("parallel_for: an exception thrown by a task reaches the caller") {
   for (int threads : {1, 2}) {
     CHECK_THROWS_AS(parallel_for(10, threads,

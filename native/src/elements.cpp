@@ -487,8 +487,8 @@ class ElementFinder {
     // writing its own slots.
     std::vector<std::pair<double, Link>> ranked(links_.size());
     constexpr std::size_t kChunk = 64;
-    parallel_for((links_.size() + kChunk - 1) / kChunk, threads_, [&](std::size_t c) {
-      for (std::size_t k = c * kChunk; k < std::min(links_.size(), (c + 1) * kChunk); ++k) {
+    parallel_for_chunks(links_.size(), kChunk, threads_, [&](std::size_t, std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k) {
         const Link& l = links_[k];
         auto [t, cost] = refit(l);
         ranked[k] = {cost * (is_mirrored(t) ? kMirrorBias : 1.0), {l.a_, l.b_, t}};

@@ -106,11 +106,9 @@ class Matcher {
     const std::vector<std::uint32_t> sources = this->sources();
     // Matched in chunks whose results are concatenated in order: the same matches on any
     // number of threads.
-    const std::size_t chunks = (sources.size() + kChunk - 1) / kChunk;
-    std::vector<std::vector<Match>> found(chunks);
-    parallel_for(chunks, threads, [&](std::size_t c) {
-      const std::size_t end = std::min(sources.size(), (c + 1) * kChunk);
-      for (std::size_t k = c * kChunk; k < end; ++k) match_source(sources[k], found[c]);
+    std::vector<std::vector<Match>> found(chunk_count(sources.size(), kChunk));
+    parallel_for_chunks(sources.size(), kChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k) match_source(sources[k], found[c]);
     });
     std::vector<Match> out;
     std::size_t total = 0;

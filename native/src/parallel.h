@@ -49,4 +49,16 @@ void parallel_for(std::size_t count, int threads, Task&& task) {
     if (e) std::rethrow_exception(e);
 }
 
+/// Chunks of `size` consecutive indices that cover [0, count).
+inline std::size_t chunk_count(std::size_t count, std::size_t size) { return (count + size - 1) / size; }
+
+/// Calls task(c, begin, end) for each chunk c = [begin, end) of `size` consecutive indices of
+/// [0, count), on up to `threads` threads: tasks big enough to be worth handing out where one
+/// index is not. A task writes the slot of its chunk (or of its indices).
+template <class Task>
+void parallel_for_chunks(std::size_t count, std::size_t size, int threads, Task&& task) {
+  parallel_for(chunk_count(count, size), threads,
+               [&](std::size_t c) { task(c, c * size, std::min(count, (c + 1) * size)); });
+}
+
 }  // namespace vecsym

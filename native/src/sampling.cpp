@@ -486,10 +486,9 @@ Samples sample(const Scene& scene, const SampleOptions& options, int threads, co
   // chunks appended in curve order, so the samples do not depend on the number of threads.
   const std::size_t n = scene.curves_.size();
   constexpr std::size_t kChunk = 32;
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
   std::vector<std::vector<double>> lengths(n);
-  parallel_for(chunks, threads, [&](std::size_t c) {
-    for (std::size_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k) {
+  parallel_for_chunks(n, kChunk, threads, [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
       const Geom::Path& path = scene.curves_[k].path_;
       for (std::size_t seg = 0; seg < path.size_closed(); ++seg) lengths[k].push_back(curve_length(path[seg], spacing));
     }
@@ -503,9 +502,9 @@ Samples sample(const Scene& scene, const SampleOptions& options, int threads, co
   out.spacing_ = spacing;
   const bool reuse = earlier.samples_ && earlier.run_of_curve_.size() == n && earlier.samples_->spacing_ == spacing &&
                      earlier.samples_->scale_.scene_size_ == scene.size_;
-  std::vector<Samples> parts(chunks);
-  parallel_for(chunks, threads, [&](std::size_t c) {
-    for (std::size_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k) {
+  std::vector<Samples> parts(chunk_count(n, kChunk));
+  parallel_for_chunks(n, kChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
       if (reuse && earlier.run_of_curve_[k] >= 0)
         copy_run(*earlier.samples_, std::size_t(earlier.run_of_curve_[k]), k, parts[c]);
       else
