@@ -46,9 +46,6 @@ class Grid {
     for (std::size_t i = 0; i < n; ++i) cells_[i] = cell_of(&scaled[i * dim]);
     std::stable_sort(order_.begin(), order_.end(),
                      [&](std::size_t a, std::size_t b) { return cells_[a] < cells_[b]; });
-    sorted_.resize(n * dim);
-    for (std::size_t k = 0; k < n; ++k)
-      for (std::size_t d = 0; d < dim; ++d) sorted_[k * dim + d] = scaled[order_[k] * dim + d];
     ranges_.reserve(n);
     for (std::size_t k = 0; k < n;) {
       std::size_t e = k + 1;
@@ -64,45 +61,33 @@ class Grid {
     return c;
   }
 
-  /// Calls f(index, its coordinates, squared distance) for every point within distance `radius` (≤ 1) of x,
-  /// ascending cell order. Not thread-safe: the spans of each cell queried are kept (the shifts
-  /// query the same few cells again and again, and 3^dim lookups were most of a query).
+  /// Calls f(index) for every point within distance `radius` (≤ 1) of x, ascending cell order.
   template <class F>
   void for_each_near(const double* x, double radius, F&& f) const {
-    for (const auto& [begin, end] : spans_around(cell_of(x)))
-      for (std::size_t k = begin; k < end; ++k) {
-        const double* p = &sorted_[k * dim_];
+    const Cell base = cell_of(x);
+    const std::size_t combos = static_cast<std::size_t>(std::pow(3, dim_));
+    for (std::size_t combo = 0; combo < combos; ++combo) {
+      const auto range = ranges_.find(neighbour_cell(base, combo, dim_));
+      if (range == ranges_.end()) continue;
+      for (std::size_t k = range->second.first; k < range->second.second; ++k) {
+        const std::size_t i = order_[k];
+        const double* p = &scaled_[i * dim_];
         double d2 = 0.0;
         for (std::size_t d = 0; d < dim_; ++d) d2 += (p[d] - x[d]) * (p[d] - x[d]);
-        if (d2 <= radius * radius) f(order_[k], p, d2);
+        if (d2 <= radius * radius) f(i, d2);
       }
+    }
   }
 
   const std::vector<std::size_t>& order() const { return order_; }
   const Cell& cell(std::size_t i) const { return cells_[i]; }
 
  private:
-  using Spans = std::vector<std::pair<std::size_t, std::size_t>>;
-  /// The ranges of order_ of the occupied cells among the 3^dim around `base`, in combo order.
-  const Spans& spans_around(const Cell& base) const {
-    const auto known = spans_.find(base);
-    if (known != spans_.end()) return known->second;
-    Spans spans;
-    const std::size_t combos = static_cast<std::size_t>(std::pow(3, dim_));
-    for (std::size_t combo = 0; combo < combos; ++combo) {
-      const auto range = ranges_.find(neighbour_cell(base, combo, dim_));
-      if (range != ranges_.end()) spans.push_back(range->second);
-    }
-    return spans_.emplace(base, std::move(spans)).first->second;
-  }
-
   const std::vector<double>& scaled_;
   std::size_t dim_;
   std::vector<std::size_t> order_;
-  std::vector<double> sorted_;  ///< the points in order_, contiguous (a query reads them in sequence)
   std::vector<Cell> cells_;
   std::unordered_map<Cell, std::pair<std::size_t, std::size_t>, CellHash> ranges_;  ///< into order_
-  mutable std::unordered_map<Cell, Spans, CellHash> spans_;  ///< spans_around(), per cell queried
 };
 
 }  // namespace
@@ -154,8 +139,8 @@ std::vector<MeanShiftMode> mean_shift(const std::vector<double>& points, std::si
     for (int it = 0; it < options.max_iterations_; ++it) {
       std::array<double, kMaxDim> sum{};
       w = 0.0;
-      grid.for_each_near(s.x.data(), 1.0, [&](std::size_t i, const double* p, double) {
-        for (std::size_t d = 0; d < dim; ++d) sum[d] += weight(i) * p[d];
+      grid.for_each_near(s.x.data(), 1.0, [&](std::size_t i, double) {
+        for (std::size_t d = 0; d < dim; ++d) sum[d] += weight(i) * scaled[i * dim + d];
         w += weight(i);
       });
       if (w <= 0) break;
@@ -214,7 +199,7 @@ std::vector<MeanShiftMode> mean_shift(const std::vector<double>& points, std::si
   std::vector<double> best(n, 2.0);
   std::vector<long> owner(n, -1);
   for (std::size_t m = 0; m < kept.size(); ++m)
-    grid.for_each_near(kept[m].x.data(), 1.0, [&](std::size_t i, const double*, double d2) {
+    grid.for_each_near(kept[m].x.data(), 1.0, [&](std::size_t i, double d2) {
       if (d2 < best[i]) {
         best[i] = d2;
         owner[i] = static_cast<long>(m);
