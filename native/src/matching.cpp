@@ -114,7 +114,10 @@ class Matcher {
     std::size_t total = 0;
     for (const auto& f : found) total += f.size();
     out.reserve(total);
-    for (const auto& f : found) out.insert(out.end(), f.begin(), f.end());
+    for (auto& f : found) {  // each chunk freed once copied: the matches are not held twice
+      out.insert(out.end(), f.begin(), f.end());
+      std::vector<Match>().swap(f);
+    }
     return out;
   }
 
