@@ -157,3 +157,23 @@ TEST_CASE("sampling that copies recurring curves gives exactly the samples of a 
     for (std::size_t k = full.runs_[r].begin_; k < full.runs_[r].end_; ++k)
       CHECK((copied.weight_[k] != full.weight_[k]) == (full.runs_[r].curve_ != 1));
 }
+
+TEST_CASE("Along gives point_along's points bit for bit, query after query", "[sampling]") {
+  const Scene scene = make_scene({parse_path("M 100 500 C 200 300 300 700 400 500 S 600 300 700 500"),
+                                  parse_path("M 500 200 A 80 80 0 1 0 660 200 A 80 80 0 1 0 500 200 Z"),
+                                  parse_path("M 100 100 L 300 150 L 200 300 Z")});
+  const Samples s = sample(scene);
+  REQUIRE(s.runs_.size() == 3);
+  for (const SampleRun& run : s.runs_)
+    for (std::size_t i = run.begin_; i < run.end_; i += 3) {
+      Samples::Along along(s, i);
+      // Offsets that stay in a piece, step to the next, jump, wrap and fall off an open run.
+      for (double offset : {0.0, 0.1, 0.2, -0.3, 1.7, 1.75, -2.5, 40.0, -40.0, 1e4, -1e4, 0.05}) {
+        const double x = offset * s.spacing_;
+        Point expected, got;
+        const bool ok = s.point_along(i, x, expected);
+        REQUIRE(along.at(x, got) == ok);
+        if (ok) CHECK((got[Geom::X] == expected[Geom::X] && got[Geom::Y] == expected[Geom::Y]));
+      }
+    }
+}

@@ -487,13 +487,13 @@ class Matcher {
     }
     const bool with_scale = h.scale_ != 1.0;
     const double step = s_.spacing_ * h.scale_;
-    std::array<std::size_t, 64> cursor;  // per neighbour: where its last phase was found
-    cursor.fill(j);
+    std::array<Samples::Along, 64> along_j;  // per neighbour: its phases often share a piece
+    for (std::size_t k = 0; k < count; ++k) along_j[k] = Samples::Along(s_, j);
     auto evaluate = [&](double phase, TransformFit& fit) {
       std::size_t used = 0;
       for (std::size_t k = 0; k < count; ++k) {
         Point q;
-        if (!s_.point_along(j, along[k] + phase, q, cursor[k])) continue;
+        if (!along_j[k].at(along[k] + phase, q)) continue;
         f[used] = from[k];
         to[used++] = q;
       }

@@ -123,18 +123,19 @@ bool SampleIndex::maps_onto(std::size_t i, const Affine& t, double tol, std::uin
         offset = chord2 > 0 ? k * std::sqrt(Geom::dot(g - a, g - a)) : 0.0;
       }
     }
+    Samples::Along along(s_, j);  // the queries below mostly fall in one piece
     Point f = s_.point(j);
-    if (!s_.point_along(j, offset, f)) f = s_.point(j);
+    if (!along.at(offset, f)) f = s_.point(j);
     for (int it = 0; it < 2; ++it) {
       Point g;
       const double h = 1e-3 * s_.spacing_;
-      if (!s_.point_along(j, offset + h, g)) break;
+      if (!along.at(offset + h, g)) break;
       const Point tangent = (g - f) / h;
       const double len2 = Geom::dot(tangent, tangent);
       if (len2 <= 0) break;
       const double step = Geom::dot(q - f, tangent) / len2;
       Point next;
-      if (!s_.point_along(j, offset + step, next)) break;
+      if (!along.at(offset + step, next)) break;
       offset += step;
       f = next;
     }

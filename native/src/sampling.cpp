@@ -333,37 +333,48 @@ void sample_path(const Geom::Path& path, bool closed_flag, std::size_t curve_ind
 }  // namespace
 
 bool Samples::point_along(std::size_t i, double offset, Point& out) const {
-  std::size_t from = i;
-  return point_along(i, offset, out, from);
+  return Along(*this, i).at(offset, out);
 }
 
 bool Samples::point_along(std::size_t i, double offset, Point& out, std::size_t& start) const {
-  const SampleRun& run = runs_[run_[i]];
-  const double length = run.length_;
-  double target = arclen_[i] + offset;
-  if (run.closed_) {
-    // fmod is exact, and the identity, inside (−length, length); one length above, the
-    // subtraction is exact too (Sterbenz) and gives the same value without the call.
-    if (target >= length && target < 2 * length) {
-      target -= length;
-    } else if (target < 0 && target > -length) {  // fmod would return it unchanged
-      target += length;
-    } else if (target < 0 || target >= length) {
-      target = std::fmod(target, length);
-      if (target < 0) target += length;
-    }
-  } else if (target < -1e-9 * length || target > arclen_[run.end_ - 1] + 1e-9 * length) {
-    return false;
-  }
+  Along along(*this, i, start);
+  const bool ok = along.at(offset, out);
+  if (ok) start = along.cursor();
+  return ok;
+}
+
+Samples::Along::Along(const Samples& samples, std::size_t i, std::size_t from) : s_(&samples) {
+  const SampleRun& run = samples.runs_[samples.run_[i]];
+  begin_ = run.begin_;
+  end_ = run.end_;
+  closed_ = run.closed_;
+  length_ = run.length_;
+  last_ = samples.arclen_[run.end_ - 1];
+  origin_ = samples.arclen_[i];
+  cursor_ = from;
+  s0_ = 1.0;
+  s1_ = 0.0;
+  h_ = 0.0;
+  cusp_ = false;
+}
+
+double Samples::Along::wrapped(double target) const {
+  target = std::fmod(target, length_);
+  if (target < 0) target += length_;
+  return target;
+}
+
+bool Samples::Along::locate(double target, Point& out) {
+  const std::vector<double>& arclen = s_->arclen_;
   // Samples a, b around the target (b wraps to the run start on closed runs): the upper bound of
-  // the target in the run, galloping outwards from i first since offsets are mostly a few
-  // spacings (a binary search over the whole run was a hot spot of matching, §4.3).
-  const long begin = static_cast<long>(run.begin_), end = static_cast<long>(run.end_);
-  const long from = std::clamp(static_cast<long>(start), begin, end - 1);
+  // the target in the run, galloping outwards from the cursor first since offsets are mostly a
+  // few spacings (a binary search over the whole run was a hot spot of matching, §4.3).
+  const long begin = static_cast<long>(begin_), end = static_cast<long>(end_);
+  const long from = std::clamp(static_cast<long>(cursor_), begin, end - 1);
   long lo, hi;  // the bound lies in [lo, hi]
-  if (arclen_[std::size_t(from)] <= target) {
+  if (arclen[std::size_t(from)] <= target) {
     lo = hi = from + 1;
-    for (long step = 1; hi < end && arclen_[std::size_t(hi)] <= target;) {
+    for (long step = 1; hi < end && arclen[std::size_t(hi)] <= target;) {
       lo = hi + 1;
       step *= 2;
       hi = std::min(end, from + step);
@@ -371,7 +382,7 @@ bool Samples::point_along(std::size_t i, double offset, Point& out, std::size_t&
   } else {
     hi = from;
     lo = from - 1;
-    for (long step = 1; lo >= begin && arclen_[std::size_t(lo)] > target;) {
+    for (long step = 1; lo >= begin && arclen[std::size_t(lo)] > target;) {
       hi = lo;
       step *= 2;
       lo = from - step;
@@ -380,46 +391,45 @@ bool Samples::point_along(std::size_t i, double offset, Point& out, std::size_t&
     lo = std::max(lo + 1, begin);
   }
   std::size_t b = static_cast<std::size_t>(
-      std::upper_bound(arclen_.begin() + lo, arclen_.begin() + hi, target) - arclen_.begin());
-  start = b;
-  std::size_t a;
-  double s0, s1;
-  if (b == run.begin_) {
-    out = point(run.begin_);
+      std::upper_bound(arclen.begin() + lo, arclen.begin() + hi, target) - arclen.begin());
+  cursor_ = b;
+  if (b == begin_) {
+    out = s_->point(begin_);
     return true;
   }
-  a = b - 1;
-  s0 = arclen_[a];
-  if (b == run.end_) {
-    if (!run.closed_) {
-      out = point(a);
+  const std::size_t a = b - 1;
+  const double s0 = arclen[a];
+  double s1;
+  if (b == end_) {
+    if (!closed_) {
+      out = s_->point(a);
       return true;
     }
-    b = run.begin_;
-    s1 = length;
+    b = begin_;
+    s1 = length_;
   } else {
-    s1 = arclen_[b];
+    s1 = arclen[b];
   }
   const double h = s1 - s0;
   if (h <= 0) {
-    out = point(a);
+    out = s_->point(a);
     return true;
   }
-  const double u = (target - s0) / h;
+  // Every target in [s0, s1) has this upper bound again: the piece is kept for the next query.
   // The piece after a corner starts with its outgoing and the piece before one ends with its
   // incoming tangent (tangent_out, tangent_in). Cusps (turning back) have no usable bisector:
   // interpolate linearly there.
   constexpr double kCusp = 170.0 * kDegree;
-  const bool cusp = ((flags_[a] & kCornerFlag) && std::abs(turn_[a]) > kCusp) ||
-                    ((flags_[b] & kCornerFlag) && std::abs(turn_[b]) > kCusp);
-  if (cusp) {
-    out = point(a) * (1 - u) + point(b) * u;
-    return true;
-  }
-  const Point t0 = tangent_out(a) * h, t1 = tangent_in(b) * h;
-  const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u;
-  const double h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
-  out = point(a) * h00 + t0 * h10 + point(b) * h01 + t1 * h11;
+  s0_ = s0;
+  s1_ = s1;
+  h_ = h;
+  cusp_ = ((s_->flags_[a] & kCornerFlag) && std::abs(s_->turn_[a]) > kCusp) ||
+          ((s_->flags_[b] & kCornerFlag) && std::abs(s_->turn_[b]) > kCusp);
+  pa_ = s_->point(a);
+  pb_ = s_->point(b);
+  t0_ = s_->tangent_out(a) * h;
+  t1_ = s_->tangent_in(b) * h;
+  evaluate(target, out);
   return true;
 }
 

@@ -76,6 +76,66 @@ struct Samples {
   /// leaving there the sample where it ended: queries for nearby targets (the phases of one
   /// neighbour in matching, §4.3) pass it on and find their samples in a step or two.
   bool point_along(std::size_t i, double offset, Point& out, std::size_t& from) const;
+
+  /// point_along() for one sample i, query after query: the same arithmetic, so the same points,
+  /// remembering the piece between two samples that the last query fell in. The queries of one
+  /// foot-point search (SampleIndex::maps_onto) or of one neighbour's phases (matching, §4.3)
+  /// mostly fall in the same piece again, and then cost a Hermite evaluation and nothing else.
+  class Along {
+   public:
+    /// Queries from sample i; the first piece is searched for from sample `from` of i's run.
+    Along(const Samples& samples, std::size_t i, std::size_t from);
+    Along(const Samples& samples, std::size_t i) : Along(samples, i, i) {}
+    /// Uninitialised (so that arrays of them cost nothing): assign one of the above before use.
+    Along() {}
+    /// As point_along(i, offset, out).
+    bool at(double offset, Point& out) {
+      double target = origin_ + offset;
+      if (closed_) {
+        // fmod is exact, and the identity, inside (−length, length); one length above, the
+        // subtraction is exact too (Sterbenz) and gives the same value without the call.
+        if (target >= length_ && target < 2 * length_) {
+          target -= length_;
+        } else if (target < 0 && target > -length_) {  // fmod would return it unchanged
+          target += length_;
+        } else if (target < 0 || target >= length_) {
+          target = wrapped(target);
+        }
+      } else if (target < -1e-9 * length_ || target > last_ + 1e-9 * length_) {
+        return false;
+      }
+      if (!(target >= s0_ && target < s1_)) return locate(target, out);
+      evaluate(target, out);
+      return true;
+    }
+    /// The sample after the last query's target (point_along's `from` afterwards).
+    std::size_t cursor() const { return cursor_; }
+
+   private:
+    double wrapped(double target) const;
+    /// Finds the piece of `target` from cursor_, keeps it when it has a length, and evaluates.
+    bool locate(double target, Point& out);
+    /// The Hermite piece between samples a_ and b_ (linear at cusps, §4.3 resampling).
+    void evaluate(double target, Point& out) const {
+      const double u = (target - s0_) / h_;
+      if (cusp_) {
+        out = pa_ * (1 - u) + pb_ * u;
+        return;
+      }
+      const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u;
+      const double h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
+      out = pa_ * h00 + t0_ * h10 + pb_ * h01 + t1_ * h11;
+    }
+
+    const Samples* s_;
+    std::size_t begin_, end_, cursor_;
+    bool closed_;
+    double length_, last_, origin_;
+    // The piece [s0_, s1_): empty (s0_ > s1_) until one with a length is found.
+    double s0_, s1_, h_;
+    bool cusp_;
+    Point pa_, pb_, t0_, t1_;  ///< ends, and end tangents scaled by the piece's arc length
+  };
 };
 
 struct SampleOptions {
