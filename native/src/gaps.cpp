@@ -299,21 +299,18 @@ EarlierSamples recurring_curves(const JoinedScene& joined, const Scene& scene, c
   return out;
 }
 
-/// The earlier matching of the original samples (of a scene of `curves` curves), for the joined
-/// scene's: the samples of each curve that no bridge changed are the original ones when every
-/// field of the run says so.
-EarlierMatch shared_runs(const JoinedScene& joined, const Samples& js, std::size_t curves, const Samples& original,
-                         const std::vector<Match>& matches) {
+/// The earlier matching of the original samples, for the joined scene's samples `js`: the runs of
+/// the curves that `kept` (recurring_curves) names are the original ones when every field says so.
+EarlierMatch shared_runs(const EarlierSamples& kept, const Samples& js, const std::vector<Match>& matches) {
+  const Samples& original = *kept.samples_;
   EarlierMatch out;
   out.samples_ = &original;
   out.matches_ = &matches;
   out.same_.assign(js.size(), -1);
   if (js.spacing_ != original.spacing_ || js.scale_.scene_size_ != original.scale_.scene_size_) return out;
-  const std::vector<long> run_of = run_of_curves(original, curves);
   for (const SampleRun& run : js.runs_) {
-    const std::vector<std::size_t>& pieces = joined.pieces_[run.curve_];
-    if (pieces.size() != 1 || run_of[pieces.front()] < 0) continue;
-    const SampleRun& o = original.runs_[std::size_t(run_of[pieces.front()])];
+    if (kept.run_of_curve_[run.curve_] < 0) continue;
+    const SampleRun& o = original.runs_[std::size_t(kept.run_of_curve_[run.curve_])];
     if (o.size() != run.size() || o.closed_ != run.closed_ || o.length_ != run.length_) continue;
     using Field = std::vector<double> Samples::*;
     bool same = true;
@@ -357,8 +354,9 @@ Elements find_elements_across_gaps(const Scene& scene, const Samples& samples, c
   const int threads = effective_threads(options.threads_);
   if (bridges.empty()) return find_elements(scene, samples, matches, eo, threads);
   const JoinedScene joined = join_gaps(scene, samples, bridges);
-  const Samples js = sample(joined.scene_, options.sample_, threads, recurring_curves(joined, scene, samples));
-  const std::vector<Match> jm = match(js, options.match_, threads, shared_runs(joined, js, scene.curves_.size(), samples, matches));
+  const EarlierSamples kept = recurring_curves(joined, scene, samples);
+  const Samples js = sample(joined.scene_, options.sample_, threads, kept);
+  const std::vector<Match> jm = match(js, options.match_, threads, shared_runs(kept, js, matches));
   Elements out = find_elements(joined.scene_, js, jm, eo, threads);
   restore(out, joined, js, scene, samples);
   return out;
