@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 
@@ -35,10 +36,12 @@ struct CellHash {
 
 /// Points sorted by grid cell, for "all points within one bandwidth" queries. The occupied
 /// cells are hashed to their range of points: a query looks up its 3^dim cells in O(1) each
-/// (a binary search over all points per cell was most of mean-shift's time at N = 3000).
+/// (a binary search over all points per cell was most of mean-shift's time at N = 3000). The
+/// coordinates and weights are copied in cell order, so that a query reads them in sequence.
 class Grid {
  public:
-  Grid(const std::vector<double>& scaled, std::size_t dim) : scaled_(scaled), dim_(dim) {
+  Grid(const std::vector<double>& scaled, const std::vector<double>& weights, std::size_t dim)
+      : dim_(dim) {
     const std::size_t n = scaled.size() / dim;
     order_.resize(n);
     std::iota(order_.begin(), order_.end(), std::size_t{0});
@@ -46,6 +49,12 @@ class Grid {
     for (std::size_t i = 0; i < n; ++i) cells_[i] = cell_of(&scaled[i * dim]);
     std::stable_sort(order_.begin(), order_.end(),
                      [&](std::size_t a, std::size_t b) { return cells_[a] < cells_[b]; });
+    sorted_.resize(scaled.size());
+    weight_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      std::copy_n(&scaled[order_[k] * dim], dim, &sorted_[k * dim]);
+      weight_[k] = weights.empty() ? 1.0 : weights[order_[k]];
+    }
     ranges_.reserve(n);
     for (std::size_t k = 0; k < n;) {
       std::size_t e = k + 1;
@@ -61,34 +70,112 @@ class Grid {
     return c;
   }
 
-  /// Calls f(index) for every point within distance `radius` (≤ 1) of x, ascending cell order.
-  template <class F>
+  /// Calls f(k, d2) for every point within distance `radius` (≤ 1) of x, in ascending cell
+  /// order; k is the point's position in order() (its coordinates: at(k), its weight: weight(k)).
+  /// Dim is the dimension, fixed at compile time so that the distance loop unrolls.
+  template <std::size_t Dim, class F>
   void for_each_near(const double* x, double radius, F&& f) const {
     const Cell base = cell_of(x);
-    const std::size_t combos = static_cast<std::size_t>(std::pow(3, dim_));
-    for (std::size_t combo = 0; combo < combos; ++combo) {
-      const auto range = ranges_.find(neighbour_cell(base, combo, dim_));
+    constexpr std::size_t kCombos = Dim == 1 ? 3 : Dim == 2 ? 9 : Dim == 3 ? 27 : 81;
+    static const std::array<Cell, kCombos> kOffsets = [] {
+      std::array<Cell, kCombos> offsets{};
+      for (std::size_t combo = 0; combo < kCombos; ++combo) offsets[combo] = neighbour_cell(Cell{}, combo, Dim);
+      return offsets;
+    }();
+    for (std::size_t combo = 0; combo < kCombos; ++combo) {
+      Cell cell = base;
+      for (std::size_t d = 0; d < Dim; ++d) cell[d] += kOffsets[combo][d];
+      const auto range = ranges_.find(cell);
       if (range == ranges_.end()) continue;
       for (std::size_t k = range->second.first; k < range->second.second; ++k) {
-        const std::size_t i = order_[k];
-        const double* p = &scaled_[i * dim_];
+        const double* p = &sorted_[k * Dim];
         double d2 = 0.0;
-        for (std::size_t d = 0; d < dim_; ++d) d2 += (p[d] - x[d]) * (p[d] - x[d]);
-        if (d2 <= radius * radius) f(i, d2);
+        for (std::size_t d = 0; d < Dim; ++d) d2 += (p[d] - x[d]) * (p[d] - x[d]);
+        if (d2 <= radius * radius) f(k, d2);
       }
     }
   }
 
   const std::vector<std::size_t>& order() const { return order_; }
   const Cell& cell(std::size_t i) const { return cells_[i]; }
+  const double* at(std::size_t k) const { return &sorted_[k * dim_]; }
+  double weight(std::size_t k) const { return weight_[k]; }
 
  private:
-  const std::vector<double>& scaled_;
   std::size_t dim_;
   std::vector<std::size_t> order_;
   std::vector<Cell> cells_;
+  std::vector<double> sorted_;  ///< coordinates in order_'s order
+  std::vector<double> weight_;  ///< weights in order_'s order
   std::unordered_map<Cell, std::pair<std::size_t, std::size_t>, CellHash> ranges_;  ///< into order_
 };
+
+struct Seed {
+  std::array<double, kMaxDim> x{};
+  double w = 0.0;
+};
+
+/// Shifts every seed to its mode (flat kernel of radius 1 in scaled units): the seeds shifted
+/// before the deadline, with the weight in their final window.
+template <std::size_t Dim>
+std::vector<Seed> shift_seeds(const Grid& grid, const std::vector<Seed>& seeds, const MeanShiftOptions& options) {
+  std::vector<Seed> found;
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    if (k % 64 == 0 && options.deadline_.expired()) break;
+    Seed s = seeds[k];
+    double w = 0.0;
+    for (int it = 0; it < options.max_iterations_; ++it) {
+      std::array<double, Dim> sum{};
+      w = 0.0;
+      grid.for_each_near<Dim>(s.x.data(), 1.0, [&](std::size_t q, double) {
+        const double wq = grid.weight(q);
+        const double* p = grid.at(q);
+        for (std::size_t d = 0; d < Dim; ++d) sum[d] += wq * p[d];
+        w += wq;
+      });
+      if (w <= 0) break;
+      double step2 = 0.0;
+      for (std::size_t d = 0; d < Dim; ++d) {
+        const double next = sum[d] / w;
+        step2 += (next - s.x[d]) * (next - s.x[d]);
+        s.x[d] = next;
+      }
+      if (step2 < options.tolerance_ * options.tolerance_) break;
+    }
+    s.w = w;
+    if (w > 0) found.push_back(s);
+  }
+  return found;
+}
+
+/// For each point (by input index), its nearest mode within one bandwidth, or −1.
+template <std::size_t Dim>
+std::vector<long> assign_points(const Grid& grid, const std::vector<Seed>& kept, std::size_t n) {
+  std::vector<double> best(n, 2.0);
+  std::vector<long> owner(n, -1);
+  const std::vector<std::size_t>& order = grid.order();
+  for (std::size_t m = 0; m < kept.size(); ++m)
+    grid.for_each_near<Dim>(kept[m].x.data(), 1.0, [&](std::size_t q, double d2) {
+      const std::size_t i = order[q];
+      if (d2 < best[i]) {
+        best[i] = d2;
+        owner[i] = static_cast<long>(m);
+      }
+    });
+  return owner;
+}
+
+/// f(std::integral_constant<std::size_t, dim>{}) for dim in 1..kMaxDim: the templates above
+/// instantiated for the dimension known at run time.
+template <class F>
+auto with_dim(std::size_t dim, F&& f) {
+  switch (dim) {
+    case 1: return f(std::integral_constant<std::size_t, 1>{});
+    case 2: return f(std::integral_constant<std::size_t, 2>{});
+    case 3: return f(std::integral_constant<std::size_t, 3>{});
+    default: return f(std::integral_constant<std::size_t, 4>{});
+  }
+}
 
 }  // namespace
 
@@ -105,23 +192,18 @@ std::vector<MeanShiftMode> mean_shift(const std::vector<double>& points, std::si
   std::vector<double> scaled(points.size());
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t d = 0; d < dim; ++d) scaled[i * dim + d] = points[i * dim + d] / bw[d];
-  auto weight = [&](std::size_t i) { return weights.empty() ? 1.0 : weights[i]; };
-  const Grid grid(scaled, dim);
+  const Grid grid(scaled, weights, dim);
+  std::vector<double>().swap(scaled);  // the grid holds its own copy, in cell order
 
   // Bin seeding: one seed per occupied cell, at the weighted mean of its points.
-  struct Seed {
-    std::array<double, kMaxDim> x{};
-    double w = 0.0;
-  };
   std::vector<Seed> seeds;
   const auto& order = grid.order();
   for (std::size_t k = 0; k < order.size();) {
     std::size_t e = k;
     Seed s;
     while (e < order.size() && grid.cell(order[e]) == grid.cell(order[k])) {
-      const std::size_t i = order[e];
-      for (std::size_t d = 0; d < dim; ++d) s.x[d] += weight(i) * scaled[i * dim + d];
-      s.w += weight(i);
+      for (std::size_t d = 0; d < dim; ++d) s.x[d] += grid.weight(e) * grid.at(e)[d];
+      s.w += grid.weight(e);
       ++e;
     }
     if (s.w > 0)
@@ -130,31 +212,9 @@ std::vector<MeanShiftMode> mean_shift(const std::vector<double>& points, std::si
     k = e;
   }
 
-  // Shift every seed to its mode (flat kernel of radius 1 in scaled units).
-  std::vector<Seed> found;
-  for (std::size_t k = 0; k < seeds.size(); ++k) {
-    if (k % 64 == 0 && options.deadline_.expired()) break;
-    Seed s = seeds[k];
-    double w = 0.0;
-    for (int it = 0; it < options.max_iterations_; ++it) {
-      std::array<double, kMaxDim> sum{};
-      w = 0.0;
-      grid.for_each_near(s.x.data(), 1.0, [&](std::size_t i, double) {
-        for (std::size_t d = 0; d < dim; ++d) sum[d] += weight(i) * scaled[i * dim + d];
-        w += weight(i);
-      });
-      if (w <= 0) break;
-      double step2 = 0.0;
-      for (std::size_t d = 0; d < dim; ++d) {
-        const double next = sum[d] / w;
-        step2 += (next - s.x[d]) * (next - s.x[d]);
-        s.x[d] = next;
-      }
-      if (step2 < options.tolerance_ * options.tolerance_) break;
-    }
-    s.w = w;
-    if (w > 0) found.push_back(s);
-  }
+  // Shift every seed to its mode.
+  std::vector<Seed> found =
+      with_dim(dim, [&](auto d) { return shift_seeds<decltype(d)::value>(grid, seeds, options); });
 
   // Merge modes: heaviest first, drop any within merge_radius_ of a kept one.
   std::stable_sort(found.begin(), found.end(), [](const Seed& a, const Seed& b) {
@@ -196,15 +256,8 @@ std::vector<MeanShiftMode> mean_shift(const std::vector<double>& points, std::si
   }
 
   // Assign each point to its nearest kept mode within one bandwidth.
-  std::vector<double> best(n, 2.0);
-  std::vector<long> owner(n, -1);
-  for (std::size_t m = 0; m < kept.size(); ++m)
-    grid.for_each_near(kept[m].x.data(), 1.0, [&](std::size_t i, double d2) {
-      if (d2 < best[i]) {
-        best[i] = d2;
-        owner[i] = static_cast<long>(m);
-      }
-    });
+  const std::vector<long> owner =
+      with_dim(dim, [&](auto d) { return assign_points<decltype(d)::value>(grid, kept, n); });
   modes.resize(kept.size());
   for (std::size_t m = 0; m < kept.size(); ++m) {
     modes[m].center_.resize(dim);
