@@ -113,13 +113,19 @@ std::optional<Geom::Path> drawn_path(const Scene& scene, const Excluded& exclude
 /// curves. Rigid moves keep every shape, so these are the elements that re-detection in the
 /// band finds among rigidly carried curves, the only ones whose findings map back. Indices stay
 /// those of the document; classes list only the carried elements.
+/// `bounds` holds the frame's polyline (the bounds of the path it was made from). A carried
+/// centroid lies within √2·band of that polyline: within band of it beside the path, or within
+/// band along and band across the end tangent beyond an end. So a centroid more than 2·band from
+/// `bounds` is not carried, and is skipped without projecting it (arrangements × elements
+/// projections made un-warping quadratic).
 Elements carried_elements(const Elements& doc, const std::vector<bool>& excluded, const PathFrame& frame,
-                          double band, double rigid_extent) {
+                          const Geom::OptRect& bounds, double band, double rigid_extent) {
   Elements flat = doc;
   for (ElementClass& c : flat.classes_) c.elements_.clear();
   for (std::size_t i = 0; i < doc.elements_.size(); ++i) {
     const Element& e = doc.elements_[i];
     if (excluded[i] || element_size(e) > rigid_extent) continue;
+    if (bounds && Geom::distance(e.centroid_, *bounds) > 2 * band) continue;
     const Point q = frame.to_straight(e.centroid_);
     if (!(std::abs(q.y()) <= band && q.x() >= -band && q.x() <= frame.length() + band)) continue;
     const Affine carried = carried_by(frame, q);
@@ -173,6 +179,7 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
     const std::optional<Geom::Path> drawn =
         drawn_path(scene, is_own, centroids, centroid_frame.length(), kOnCurve * size, step);
     const PathFrame frame = drawn ? PathFrame(*drawn, step) : centroid_frame;
+    const Geom::OptRect frame_bounds = drawn ? drawn->boundsFast() : base.path_.boundsFast();
 
     // What the straightened space holds: the document's elements carried rigidly, or (redetect_)
     // the elements found again on the straightened curves.
@@ -203,7 +210,7 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
         excluded[i] = std::any_of(key.begin(), key.end(), [&](const auto& k) { return own.count(k) > 0; });
       }
       for (std::size_t e : base.elements_) excluded[e] = true;
-      elements = carried_elements(d.elements_, excluded, frame, band, rigid_extent);
+      elements = carried_elements(d.elements_, excluded, frame, frame_bounds, band, rigid_extent);
       for (std::size_t i = 0; i < elements.elements_.size(); ++i) doc_of.push_back(i);
     }
     std::vector<Arrangement> found = find_arrangements(elements, options.arrangement_, scene.size_);
