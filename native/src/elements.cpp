@@ -247,6 +247,8 @@ class ElementFinder {
   /// `set` that t maps onto the art to their foot points; `used` is how many mapped.
   TransformFit fit_on(const SampleSet& set, const Affine& t, bool scaled, std::size_t& used) const {
     std::vector<Point> from, to;
+    from.reserve(set.size());
+    to.reserve(set.size());
     for (std::uint32_t k : set) {
       std::uint32_t hit = 0;
       Point foot;

@@ -148,7 +148,16 @@ class Walker {
       stack_.pop_back();
       visit(frame);
     }
-    for (const SceneCurve& curve : scene_.curves_) scene_.bbox_.unionWith(curve.path_.boundsExact());
+    for (const SceneCurve& curve : scene_.curves_) {
+      scene_.bbox_.unionWith(curve.path_.boundsExact());
+      // lib2geom caches a path's fast bounds in the data that copies of the path share, and
+      // fills the cache on the first boundsFast() (a const method): two threads making that
+      // first call on paths that share data race, and one may read a half-written box. The
+      // stages run in parallel read the scene's paths and copies of them (gap joining sorts its
+      // curves by their boxes while symmetry detection groups shapes by theirs), so every cache
+      // is filled here, before any thread starts: after scan(), boundsFast() only reads.
+      static_cast<void>(curve.path_.boundsFast());
+    }
     if (scene_.bbox_) scene_.size_ = Geom::distance(scene_.bbox_->min(), scene_.bbox_->max());
     return std::move(scene_);
   }

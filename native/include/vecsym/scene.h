@@ -74,7 +74,10 @@ struct Scene {
   Document document_;
 };
 
-/// Walk the document and collect every drawn curve in root user space.
+/// Walk the document and collect every drawn curve in root user space. Each curve's fast bounds
+/// are computed before it returns (lib2geom fills that cache on first use, which is not safe
+/// from two threads at once), so that the stages may call boundsFast() on the scene's paths,
+/// and on copies of them, from any thread.
 Scene scan(const Document& document, const ScanOptions& options = {});
 
 /// Parse an SVG `transform` attribute (all forms: matrix, translate, scale, rotate(a cx cy),
