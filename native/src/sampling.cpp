@@ -336,13 +336,6 @@ bool Samples::point_along(std::size_t i, double offset, Point& out) const {
   return Along(*this, i).at(offset, out);
 }
 
-bool Samples::point_along(std::size_t i, double offset, Point& out, std::size_t& start) const {
-  Along along(*this, i, start);
-  const bool ok = along.at(offset, out);
-  if (ok) start = along.cursor();
-  return ok;
-}
-
 Samples::Along::Along(const Samples& samples, std::size_t i, std::size_t from) : s_(&samples) {
   const SampleRun& run = samples.runs_[samples.run_[i]];
   begin_ = run.begin_;

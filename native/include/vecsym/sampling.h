@@ -72,10 +72,6 @@ struct Samples {
   /// by cubic Hermite interpolation between samples (positions and tangents). Wraps on closed
   /// runs; false when it falls off an open run. Used to resample a curve at d_s·s (§4.3).
   bool point_along(std::size_t i, double offset, Point& out) const;
-  /// The same, searching for the target from sample `from` of i's run rather than from i, and
-  /// leaving there the sample where it ended: queries for nearby targets (the phases of one
-  /// neighbour in matching, §4.3) pass it on and find their samples in a step or two.
-  bool point_along(std::size_t i, double offset, Point& out, std::size_t& from) const;
 
   /// point_along() for one sample i, query after query: the same arithmetic, so the same points,
   /// remembering the piece between two samples that the last query fell in. The queries of one
@@ -108,8 +104,6 @@ struct Samples {
       evaluate(target, out);
       return true;
     }
-    /// The sample after the last query's target (point_along's `from` afterwards).
-    std::size_t cursor() const { return cursor_; }
 
    private:
     double wrapped(double target) const;
