@@ -5,7 +5,8 @@
 #include <cstdio>
 
 #include <2geom/pathvector.h>
-#include <2geom/svg-path-writer.h>
+
+#include "vecsym/path_writer.h"
 
 namespace vecsym {
 
@@ -31,7 +32,7 @@ std::string format_matrix(const Affine& m) {
 }
 
 std::string format_path(const Geom::Path& path) {
-  return Geom::write_svg_path(Geom::PathVector(path), 6, false, false);
+  return write_path_data(Geom::PathVector(path), 6, false);
 }
 
 std::string join(const std::vector<std::string>& words, const char* separator) {

@@ -6,9 +6,8 @@
 #include <map>
 #include <set>
 
-#include <2geom/svg-path-writer.h>
-
 #include "vecsym/options.h"
+#include "vecsym/path_writer.h"
 
 namespace vecsym {
 namespace {
@@ -118,7 +117,7 @@ json arrangement_json(const Arrangement& a) {
           {"scale_step", clean(a.scale_step_ > 0 ? a.scale_step_ : 1.0)},
           {"mirrored", a.mirrored_},
           {"pairs", pairs},
-          {"path", a.path_.empty() ? std::string() : Geom::write_svg_path(Geom::PathVector(a.path_), 8)},
+          {"path", a.path_.empty() ? std::string() : write_path_data(Geom::PathVector(a.path_), 8)},
           {"unwarped", a.unwarped_},
           {"merged_from", merged},
           {"glide", a.glide_}};
