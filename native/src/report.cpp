@@ -3,11 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <set>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
 
 #include "vecsym/options.h"
 #include "vecsym/path_writer.h"
+
+#include "parallel.h"
 
 namespace vecsym {
 namespace {
@@ -25,18 +28,21 @@ json point(Point p) { return json::array({clean(p.x()), clean(p.y())}); }
 
 json sources(const Scene& scene, const std::vector<SourceRef>& refs) {
   // Several scene nodes may share one id (a <use> instancing a group): merge per id, in order
-  // of first appearance.
-  std::vector<std::string> order;
-  std::map<std::string, std::set<int>> subpaths;
+  // of first appearance, each id's subpaths ascending and once.
+  std::vector<std::pair<std::string_view, std::vector<int>>> merged;
+  std::unordered_map<std::string_view, std::size_t> slot;
   for (const SourceRef& r : refs) {
     const std::string& id = scene.nodes_.at(r.node_).id_;
-    if (!subpaths.count(id)) order.push_back(id);
-    subpaths[id].insert(r.subpaths_.begin(), r.subpaths_.end());
+    const auto [it, added] = slot.try_emplace(id, merged.size());
+    if (added) merged.emplace_back(id, std::vector<int>());
+    std::vector<int>& subpaths = merged[it->second].second;
+    subpaths.insert(subpaths.end(), r.subpaths_.begin(), r.subpaths_.end());
   }
   json out = json::array();
-  for (const std::string& id : order) {
-    const auto& s = subpaths[id];
-    out.push_back({{"node", id}, {"subpaths", std::vector<int>(s.begin(), s.end())}});
+  for (auto& [id, subpaths] : merged) {
+    std::sort(subpaths.begin(), subpaths.end());
+    subpaths.erase(std::unique(subpaths.begin(), subpaths.end()), subpaths.end());
+    out.push_back({{"node", std::string(id)}, {"subpaths", subpaths}});
   }
   return out;
 }
@@ -152,24 +158,31 @@ json make_report(const Detection& d, const DetectOptions& options, const ReportO
     for (const auto& [stage, ms] : d.timing_ms_) t[stage] = std::max(0.0, clean(ms));
     report["timing_ms"] = t;
   }
-  json elements = json::array();
-  for (std::size_t i = 0; i < d.elements_.elements_.size(); ++i)
-    elements.push_back(element_json(scene, d.elements_.elements_[i], i));
+  // The elements, symmetries and arrangements are written on both threads, each into its own
+  // slot, and joined in order (the same text for any number of threads): the report is built
+  // after detection, when nothing else runs, so one thread would leave the other core idle.
+  const std::size_t ne = d.elements_.elements_.size(), ns = d.symmetries_.size(), na = d.arrangements_.size();
+  std::vector<json> items(ne + ns + na);
+  parallel_for(items.size(), effective_threads(options.threads_), [&](std::size_t k) {
+    if (k < ne) items[k] = element_json(scene, d.elements_.elements_[k], k);
+    else if (k < ne + ns) items[k] = symmetry_json(scene, d.symmetries_[k - ne], k - ne);
+    else items[k] = arrangement_json(d.arrangements_[k - ne - ns]);
+  });
+  auto array_of = [&](std::size_t begin, std::size_t end) {
+    json out = json::array();
+    for (std::size_t k = begin; k < end; ++k) out.push_back(std::move(items[k]));
+    return out;
+  };
   json classes = json::array();
   for (std::size_t i = 0; i < d.elements_.classes_.size(); ++i) {
     const ElementClass& c = d.elements_.classes_[i];
     classes.push_back({{"id", class_id(i)}, {"prototype", element_id(c.prototype_)},
                        {"elements", id_list(c.elements_, element_id)}});
   }
-  json symmetries = json::array();
-  for (std::size_t i = 0; i < d.symmetries_.size(); ++i)
-    symmetries.push_back(symmetry_json(scene, d.symmetries_[i], i));
-  json arrangements = json::array();
-  for (const Arrangement& a : d.arrangements_) arrangements.push_back(arrangement_json(a));
-  report["elements"] = elements;
-  report["classes"] = classes;
-  report["symmetries"] = symmetries;
-  report["arrangements"] = arrangements;
+  report["elements"] = array_of(0, ne);
+  report["classes"] = std::move(classes);
+  report["symmetries"] = array_of(ne, ne + ns);
+  report["arrangements"] = array_of(ne + ns, ne + ns + na);
   return report;
 }
 

@@ -554,6 +554,27 @@ class Detector {
     return 1e9;
   }
 
+  /// difference(p, q) ≤ 1, with the square roots left out where a squared distance decides:
+  /// deduplicate compares every pair of a space's candidates, and on the wreath the hypot calls
+  /// of difference() were most of its serial tail. The shortcuts only answer "no" where
+  /// difference() is certainly above 1 (a margin of 10⁻⁹ covers hypot's rounding), so the
+  /// answers are difference()'s.
+  bool same_symmetry(const Params& p, const Params& q) const {
+    const double pos = 2 * eps_, far2 = pos * pos * (1 + 1e-9);
+    switch (p.type_) {
+      case SymmetryType::kRotation:
+      case SymmetryType::kScaling:
+        if (Geom::L2sq(p.center_ - q.center_) > far2) return false;
+        if (p.type_ == SymmetryType::kRotation && std::abs(p.angle_ - q.angle_) / 1.5 > 1.0) return false;
+        break;
+      case SymmetryType::kTranslation:
+        if (Geom::L2sq(p.vector_ - q.vector_) > far2 && Geom::L2sq(p.vector_ + q.vector_) > far2) return false;
+        break;
+      case SymmetryType::kReflection: break;
+    }
+    return difference(p, q) <= 1.0;
+  }
+
   /// Keep the strongest of candidates that describe the same symmetry; merge their patches.
   std::vector<Candidate> deduplicate(std::vector<Candidate> in) const {
     std::stable_sort(in.begin(), in.end(),
@@ -562,7 +583,7 @@ class Detector {
     for (Candidate& c : in) {
       bool same = false;
       for (const Candidate& k : out)
-        if (difference(k.params_, c.params_) <= 1.0) { same = true; break; }
+        if (same_symmetry(k.params_, c.params_)) { same = true; break; }
       if (!same) out.push_back(std::move(c));
     }
     return out;
@@ -587,12 +608,22 @@ class Detector {
         mapped.push_back(transformed(s_.point(i), c.transform_));
       }
       if (!(total > 0)) continue;
+      Geom::Rect box(s_.point(c.a_.front()), s_.point(c.a_.front()));
+      for (std::uint32_t i : c.a_) box.expandTo(s_.point(i));
+      // The patch lies within `radius` of `centre`. Where two maps part by more than twice the
+      // agreement distance everywhere within it, every sample disagrees: no need to map them.
+      const Point centre = box.midpoint();
+      double radius2 = 0.0;
+      for (std::uint32_t i : c.a_) radius2 = std::max(radius2, Geom::L2sq(s_.point(i) - centre));
+      const double radius = std::sqrt(radius2);
+      const Point centre_c = transformed(centre, c.transform_);
       // Agreement on 0.8 of the weight is out of reach once more than 0.2 disagrees (with a
       // margin far above the rounding of the sums): most pairs differ from the first sample on.
       const double out_of_reach = (0.2 + 1e-9) * total;
       for (std::size_t b = 0; b < a && keep[order[a]]; ++b) {
         if (!keep[order[b]]) continue;
         const Candidate& k = in[order[b]];
+        if (apart_on(c.transform_, k.transform_, centre, centre_c, radius, 4 * tight_)) continue;
         double agree = 0.0, disagree = 0.0;
         for (std::size_t n = 0; n < c.a_.size() && disagree <= out_of_reach; ++n) {
           const std::uint32_t i = c.a_[n];
@@ -606,6 +637,18 @@ class Detector {
     for (std::size_t k = 0; k < in.size(); ++k)
       if (keep[k]) out.push_back(std::move(in[k]));
     return out;
+  }
+
+  /// True when maps `t` and `u` send every point within `radius` of `centre` (which `t` maps to
+  /// `centre_t`) further than `distance` apart: |(t − u)(x)| ≥ |(t − u)(centre)| − ‖t − u‖·radius,
+  /// with the Frobenius norm of the linear parts' difference bounding its operator norm.
+  static bool apart_on(const Affine& t, const Affine& u, Point centre, Point centre_t, double radius,
+                       double distance) {
+    const Point d = centre_t - transformed(centre, u);
+    double norm2 = 0.0;
+    for (int k = 0; k < 4; ++k) norm2 += (t[k] - u[k]) * (t[k] - u[k]);
+    const double reach = std::sqrt(norm2) * radius + distance;
+    return Geom::L2sq(d) > reach * reach;
   }
 
   /// Fraction of the patch samples (weighted) that rotation `t` maps onto samples.
@@ -628,13 +671,16 @@ class Detector {
     });
     std::vector<char> used(in.size(), 0);
     std::vector<Candidate> out;
+    // Centres further apart than this, squared, are certainly 2·d_ε apart (no hypot needed).
+    const double near2 = 4 * eps_ * eps_ * (1 + 1e-9);
     for (std::size_t g = 0; g < in.size(); ++g) {
       if (used[g]) continue;
       used[g] = 1;
       Candidate base = in[g];
       std::vector<std::size_t> group{g};
       for (std::size_t h = g + 1; h < in.size(); ++h)
-        if (!used[h] && Geom::L2(in[h].params_.center_ - base.params_.center_) < 2 * eps_) {
+        if (!used[h] && Geom::L2sq(in[h].params_.center_ - base.params_.center_) <= near2 &&
+            Geom::L2(in[h].params_.center_ - base.params_.center_) < 2 * eps_) {
           group.push_back(h);
         }
       std::vector<std::uint32_t> patch;
