@@ -12,6 +12,8 @@
 #include "vecsym/pipeline.h"
 #include "vecsym/smooth_path.h"
 
+#include "parallel.h"
+
 #include <2geom/transforms.h>
 
 namespace vecsym {
@@ -153,13 +155,23 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
   std::map<SourceKey, std::size_t> known;
   for (std::size_t i = 0; i < d.elements_.elements_.size(); ++i) known.emplace(key_of(d.elements_.elements_[i]), i);
 
-  for (std::size_t ai = 0; ai < primary; ++ai) {
-    if (deadline.expired()) {
-      d.stopped_at_ = "unwarp";
-      break;
-    }
-    const Arrangement base = d.arrangements_[ai];  // copy: d.arrangements_ grows below
-    if (base.path_.empty() || base.elements_.size() < 2) continue;
+  // Un-warping one arrangement has two parts. Straightening (the frame, the elements in the
+  // straightened space and the arrangements found there) reads only what the stages before
+  // found, unless redetect_ is on: then the elements carried back by one arrangement are known
+  // to the next. Carrying back changes the detection and runs in arrangement order. So without
+  // redetect_ the straightening of a batch of arrangements runs on all threads, each into its
+  // own slot, and the batch is then carried back in order: the same result as one by one. A
+  // batch, not all at once: each holds a copy of the elements (N = 3000: 539 arrangements).
+  struct Straightened {
+    std::optional<PathFrame> frame;
+    double step = 0.0, rigid_extent = 0.0;
+    Elements elements;
+    std::vector<std::optional<std::size_t>> doc_of;  // straightened element -> document element
+    std::vector<Arrangement> found;
+  };
+  auto straighten = [&](std::size_t ai) -> std::optional<Straightened> {
+    const Arrangement& base = d.arrangements_[ai];
+    if (base.path_.empty() || base.elements_.size() < 2) return std::nullopt;
     double size = 0;
     for (std::size_t e : base.elements_) size += element_size(d.elements_.elements_[e]);
     size /= static_cast<double>(base.elements_.size());
@@ -178,18 +190,22 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
     const PathFrame centroid_frame(base.path_, step);
     const std::optional<Geom::Path> drawn =
         drawn_path(scene, is_own, centroids, centroid_frame.length(), kOnCurve * size, step);
-    const PathFrame frame = drawn ? PathFrame(*drawn, step) : centroid_frame;
+    Straightened out;
+    out.step = step;
+    out.rigid_extent = rigid_extent;
+    out.frame.emplace(drawn ? PathFrame(*drawn, step) : centroid_frame);
+    const PathFrame& frame = *out.frame;
     const Geom::OptRect frame_bounds = drawn ? drawn->boundsFast() : base.path_.boundsFast();
 
     // What the straightened space holds: the document's elements carried rigidly, or (redetect_)
     // the elements found again on the straightened curves.
-    Elements elements;
-    std::vector<std::optional<std::size_t>> doc_of;  // straightened element -> document element
+    Elements& elements = out.elements;
+    std::vector<std::optional<std::size_t>>& doc_of = out.doc_of;
     if (options.unwarp_.redetect_) {
       Scene source = scene;
       source.curves_.erase(std::remove_if(source.curves_.begin(), source.curves_.end(), is_own), source.curves_.end());
       const Scene flat = unwarp_scene(source, frame, band, step, rigid_extent);
-      if (flat.curves_.empty()) continue;
+      if (flat.curves_.empty()) return std::nullopt;
       const Samples samples = sample(flat, options.sample_);
       const std::vector<Match> matches = match(samples, options.match_);
       elements = find_elements_across_gaps(flat, samples, matches, options);
@@ -213,7 +229,15 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
       elements = carried_elements(d.elements_, excluded, frame, frame_bounds, band, rigid_extent);
       for (std::size_t i = 0; i < elements.elements_.size(); ++i) doc_of.push_back(i);
     }
-    std::vector<Arrangement> found = find_arrangements(elements, options.arrangement_, scene.size_);
+    out.found = find_arrangements(elements, options.arrangement_, scene.size_);
+    return out;
+  };
+  auto carry_back = [&](Straightened& st) {
+    const PathFrame& frame = *st.frame;
+    const double step = st.step, rigid_extent = st.rigid_extent;
+    Elements& elements = st.elements;
+    std::vector<std::optional<std::size_t>>& doc_of = st.doc_of;
+    std::vector<Arrangement>& found = st.found;
 
     std::map<std::size_t, std::size_t> class_map;  // straightened class -> document class
     std::map<std::size_t, Affine> prototype_flat;    // document class -> M_first · F(first)⁻¹
@@ -296,6 +320,31 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
       out.positions_.clear();
       for (std::size_t e : out.elements_) out.positions_.push_back(out_frame.to_straight(d.elements_.elements_[e].centroid_).x());
       d.arrangements_.push_back(out);
+    }
+  };
+
+  // lib2geom fills a path's bounds cache on first use, in data that copies of the path share
+  // (see scan()): fill it here, before threads read the arrangements' paths.
+  for (std::size_t ai = 0; ai < primary; ++ai) d.arrangements_[ai].path_.boundsFast();
+  const bool batched = !options.unwarp_.redetect_;
+  const std::size_t batch = batched ? 8 * std::size_t(effective_threads(options.threads_)) : 1;
+  for (std::size_t first = 0; first < primary; first += batch) {
+    const std::size_t last = std::min(primary, first + batch);
+    std::vector<std::optional<Straightened>> straightened(last - first);
+    std::vector<char> reached(last - first, 0);
+    auto run = [&](std::size_t k) {
+      if (deadline.expired()) return;
+      reached[k] = 1;
+      straightened[k] = straighten(first + k);
+    };
+    if (batched) parallel_for(last - first, effective_threads(options.threads_), run);
+    for (std::size_t ai = first; ai < last; ++ai) {
+      if (!batched) run(ai - first);
+      if (!reached[ai - first]) {
+        d.stopped_at_ = "unwarp";
+        return;
+      }
+      if (straightened[ai - first]) carry_back(*straightened[ai - first]);
     }
   }
 }
