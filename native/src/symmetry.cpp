@@ -145,10 +145,14 @@ class Detector {
     for (std::size_t k = 0; k < per_type.size(); ++k)
       for (std::size_t m = 0; m < per_type[k].size(); ++m) modes.push_back({k, m});
     std::vector<char> passed(modes.size(), 0);
-    parallel_for(modes.size(), threads_, [&](std::size_t k) {
-      if (o_.deadline_.expired()) return;  // out of time: the modes left are dropped
+    // In chunks of modes, so that one set of marks (a word per sample, cleared by generation)
+    // serves many modes: one per mode was a clear of every sample per verification.
+    parallel_for_chunks(modes.size(), 16, threads_, [&](std::size_t, std::size_t begin, std::size_t end) {
       Marks marks(s_.size());
-      passed[k] = verify(per_type[modes[k].first][modes[k].second], marks);
+      for (std::size_t k = begin; k < end; ++k) {
+        if (o_.deadline_.expired()) return;  // out of time: the modes left are dropped
+        passed[k] = verify(per_type[modes[k].first][modes[k].second], marks);
+      }
     });
     for (std::size_t k = 0; k < per_type.size(); ++k) {
       std::vector<Candidate> kept;
