@@ -230,3 +230,22 @@ TEST_CASE("reports are byte-identical with --threads=1 and --threads=2") {
     CHECK(two.out_ == one.out_);
   }
 }
+
+TEST_CASE("without symmetries the report is the default one less its symmetries") {
+  // Nothing after matching reads the symmetries, so switching them off skips the stage and
+  // leaves elements, classes and arrangements as they were.
+  const std::string leaves = std::string(VECSYM_TEST_DATA) + "/examples/leaves.svg";
+  Run all = run("detect --format=json '" + leaves + "'");
+  Run none = run("detect --format=json --symmetries=false '" + leaves + "'");
+  REQUIRE(all.code_ == 0);
+  REQUIRE(none.code_ == 0);
+  CHECK(none.err_.empty());
+  nlohmann::json a = nlohmann::json::parse(all.out_), b = nlohmann::json::parse(none.out_);
+  REQUIRE_FALSE(a["symmetries"].empty());
+  CHECK(b["symmetries"].empty());
+  REQUIRE_FALSE(a["arrangements"].empty());
+  for (const char* key : {"elements", "classes", "arrangements"}) {
+    INFO(key);
+    CHECK(b[key] == a[key]);
+  }
+}

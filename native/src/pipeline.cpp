@@ -79,7 +79,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   };
   std::future<double> symmetry_ms;
-  if (go_on("symmetry"))
+  if (options.symmetries_ && go_on("symmetry"))  // nothing but the report reads them
     symmetry_ms = std::async(threads > 1 && options.arrangements_ ? std::launch::async : std::launch::deferred,
                              find_symmetries);
   clock.skip();
@@ -102,7 +102,6 @@ Detection detect(const Document& document, const DetectOptions& options) {
     d.timing_ms_["symmetry"] = symmetry_ms.get();
     if (symmetry_cut) d.stopped_at_ = "symmetry";  // the first stage cut, in pipeline order
   }
-  if (!options.symmetries_) d.symmetries_.clear();
   clock.finish();
   return d;
 }

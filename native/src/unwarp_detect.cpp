@@ -120,10 +120,29 @@ std::optional<Geom::Path> drawn_path(const Scene& scene, const Excluded& exclude
 /// band along and band across the end tangent beyond an end. So a centroid more than 2·band from
 /// `bounds` is not carried, and is skipped without projecting it (arrangements × elements
 /// projections made un-warping quadratic).
+/// Only what find_arrangements() reads is carried: an element's curves and sources (ranges_,
+/// sources_) stay in the document, so the copy per arrangement allocates nothing for them.
 Elements carried_elements(const Elements& doc, const std::vector<bool>& excluded, const PathFrame& frame,
                           const Geom::OptRect& bounds, double band, double rigid_extent) {
-  Elements flat = doc;
+  Elements flat;
+  flat.classes_ = doc.classes_;
   for (ElementClass& c : flat.classes_) c.elements_.clear();
+  flat.elements_.resize(doc.elements_.size());
+  for (std::size_t i = 0; i < doc.elements_.size(); ++i) {
+    const Element& e = doc.elements_[i];
+    Element& f = flat.elements_[i];
+    f.centroid_ = e.centroid_;
+    f.length_ = e.length_;
+    f.bbox_ = e.bbox_;
+    f.signature_min_ = e.signature_min_;
+    f.signature_max_ = e.signature_max_;
+    f.normal_sum_ = e.normal_sum_;
+    f.class_ = e.class_;
+    f.frame_ = e.frame_;
+    f.from_prototype_ = e.from_prototype_;
+    f.whole_subpaths_ = e.whole_subpaths_;
+    f.members_ = e.members_;
+  }
   for (std::size_t i = 0; i < doc.elements_.size(); ++i) {
     const Element& e = doc.elements_[i];
     if (excluded[i] || element_size(e) > rigid_extent) continue;
@@ -154,6 +173,12 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
   for (const Arrangement& a : d.arrangements_) next_id += a.merged_from_.size();
   std::map<SourceKey, std::size_t> known;
   for (std::size_t i = 0; i < d.elements_.elements_.size(); ++i) known.emplace(key_of(d.elements_.elements_[i]), i);
+  // The document elements' source keys, made once: straightening reads every one of them for
+  // every arrangement. Carrying back appends elements (redetect_), so it grows before each batch.
+  std::vector<SourceKey> keys;
+  auto extend_keys = [&] {
+    for (std::size_t i = keys.size(); i < d.elements_.elements_.size(); ++i) keys.push_back(key_of(d.elements_.elements_[i]));
+  };
 
   // Un-warping one arrangement has two parts. Straightening (the frame, the elements in the
   // straightened space and the arrangements found there) reads only what the stages before
@@ -184,7 +209,7 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
     for (std::size_t e : base.elements_) {
       const Element& el = d.elements_.elements_[e];
       centroids.push_back(el.centroid_);
-      if (el.whole_subpaths_) for (const auto& k : key_of(el)) own.insert(k);
+      if (el.whole_subpaths_) for (const auto& k : keys[e]) own.insert(k);
     }
     auto is_own = [&](const SceneCurve& c) { return own.count({c.node_, c.subpath_}) > 0; };
     const PathFrame centroid_frame(base.path_, step);
@@ -221,10 +246,8 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
       }
     } else {
       std::vector<bool> excluded(d.elements_.elements_.size(), false);
-      for (std::size_t i = 0; i < excluded.size(); ++i) {
-        const SourceKey key = key_of(d.elements_.elements_[i]);
-        excluded[i] = std::any_of(key.begin(), key.end(), [&](const auto& k) { return own.count(k) > 0; });
-      }
+      for (std::size_t i = 0; i < excluded.size(); ++i)
+        excluded[i] = std::any_of(keys[i].begin(), keys[i].end(), [&](const auto& k) { return own.count(k) > 0; });
       for (std::size_t e : base.elements_) excluded[e] = true;
       elements = carried_elements(d.elements_, excluded, frame, frame_bounds, band, rigid_extent);
       for (std::size_t i = 0; i < elements.elements_.size(); ++i) doc_of.push_back(i);
@@ -330,6 +353,7 @@ void detect_unwarped(Detection& d, const DetectOptions& options, const Deadline&
   const std::size_t batch = batched ? 8 * std::size_t(effective_threads(options.threads_)) : 1;
   for (std::size_t first = 0; first < primary; first += batch) {
     const std::size_t last = std::min(primary, first + batch);
+    extend_keys();
     std::vector<std::optional<Straightened>> straightened(last - first);
     std::vector<char> reached(last - first, 0);
     auto run = [&](std::size_t k) {
