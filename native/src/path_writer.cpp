@@ -3,7 +3,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <vector>
 
 #include <2geom/angle.h>
 #include <2geom/path-sink.h>
