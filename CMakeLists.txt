@@ -46,6 +46,9 @@ target_include_directories(vecsym_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/native
 target_link_libraries(vecsym_core PUBLIC 2Geom::2geom pugixml::pugixml Eigen3::Eigen Boost::boost
                                          nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(vecsym_core PUBLIC VECSYM_VERSION="${PROJECT_VERSION}")
+# Boost.Geometry 1.74 includes boost/detail/no_exceptions_support.hpp, which prints a deprecation
+# note in every file that includes the rtree (rtree.h); the header is Boost's, not ours.
+target_compile_definitions(vecsym_core PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
 vecsym_warnings(vecsym_core)
 
 # --- the executable: command line, Inkscape conventions, SVG writing ---
