@@ -31,7 +31,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 # ccache: the second build tree and later runs recompile only what changed.
 launcher=(); command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" >/dev/null
-cmake --build "$build" -j"$jobs"
+# Build progress on stderr: `example` prints the report alone on stdout (> report.json works).
+cmake --build "$build" -j"$jobs" >&2
 
 case "$mode" in
   example)
