@@ -96,6 +96,9 @@ Command detect_command() {
         app.add_option("--overlay-width", state->tag_.overlay_options_.stroke_width_,
                        "overlay stroke width, fraction of scene size" +
                            default_text(CLI::detail::to_string(state->tag_.overlay_options_.stroke_width_)));
+        app.add_option("--max-drawn-symmetries", state->tag_.overlay_options_.max_drawn_symmetries_,
+                       "most symmetries drawn on the overlay, largest coverage first; 0 draws all" +
+                           default_text(std::to_string(state->tag_.overlay_options_.max_drawn_symmetries_)));
         app.add_option_function<std::string>(
                "--symmetry-colour",
                [state](const std::string& text) {

@@ -65,6 +65,19 @@ std::string sources_text(const Element& e, const Scene& scene) {
   return join(words);
 }
 
+/// Bounding box of the samples on both sides of a symmetry's patches.
+std::optional<Geom::Rect> support_box(const Symmetry& s, const Samples& samples) {
+  std::optional<Geom::Rect> box;
+  for (const auto* side : {&s.patch_a_, &s.patch_b_})
+    for (auto i : *side) {
+      if (i >= samples.size()) continue;
+      const Point p = samples.point(i);
+      if (box) box->expandTo(p);
+      else box = Geom::Rect(p, p);
+    }
+  return box;
+}
+
 /// Centre of the samples that support a symmetry (where a translation arrow starts).
 std::optional<Point> support_centre(const Symmetry& s, const Samples& samples) {
   if (s.patch_a_.empty()) return std::nullopt;
@@ -162,22 +175,32 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
     ++items;
   }
 
-  // Symmetries.
-  for (std::size_t i = 0; i < d.symmetries_.size(); ++i) {
+  // Symmetries: the report sorts them by coverage; the first max_drawn_symmetries_ are drawn.
+  const std::size_t drawn = options.max_drawn_symmetries_ > 0
+                                ? std::min(d.symmetries_.size(), std::size_t(options.max_drawn_symmetries_))
+                                : d.symmetries_.size();
+  for (std::size_t i = 0; i < drawn; ++i) {
     const Symmetry& s = d.symmetries_[i];
     std::string sid = symmetry_id(i);
-    std::string data, text, dash;
+    std::string data, text, dash, mark;
     switch (s.type_) {
-      case SymmetryType::kReflection:
-        data = clipped_line(s.axis_point_, s.axis_direction_, box);
+      case SymmetryType::kReflection: {
+        // Across its support's bounding box (grown a little), not across the page.
+        Geom::Rect reach = support_box(s, d.samples_).value_or(box);
+        reach.expandBy(0.05 * std::max(reach.width(), reach.height()) + 4 * w);
+        data = clipped_line(s.axis_point_, s.axis_direction_, reach);
         text = "Reflection axis " + sid;
         dash = format_number(8 * w) + "," + format_number(2 * w) + "," + format_number(2 * w) + "," +
                format_number(2 * w);
         break;
+      }
       case SymmetryType::kRotation:
         data = centre_mark(s.center_, 4 * w);
+        mark = s.dihedral_ ? "D" + std::to_string(s.dihedral_)
+                           : s.order_ ? "\u00d7" + std::to_string(s.order_) : format_number(s.angle_deg_) + "\u00b0";
         text = "Rotation centre " + sid + (s.order_ ? " · order " + std::to_string(s.order_)
-                                                    : " · " + format_number(s.angle_deg_) + "°");
+                                                    : " · " + format_number(s.angle_deg_) + "°") +
+               (s.dihedral_ ? " · " + std::to_string(s.dihedral_) + " mirror axes" : "");
         break;
       case SymmetryType::kScaling:
         data = centre_mark(s.center_, 3 * w);
@@ -227,6 +250,17 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
     }
     ctx.set(p, tag::kScore, format_number(s.score_));
     ++items;
+    if (!mark.empty()) {  // the order beside the centre ("×12", "D6")
+      pugi::xml_node t = ctx.add_svg_child(layer, "text", "vecsym-" + sid + "-order");
+      t.append_attribute("x").set_value(format_number(s.center_[0] + 6 * w).c_str());
+      t.append_attribute("y").set_value(format_number(s.center_[1] - 6 * w).c_str());
+      t.append_attribute("style").set_value(("font-size:" + format_number(14 * w) +
+                                             "px;font-family:sans-serif;font-weight:bold;fill:" +
+                                             css_colour(options.symmetry_colour_) + ";stroke:none").c_str());
+      t.text().set(mark.c_str());
+      label(t, "Order of " + sid);
+      ctx.set(t, tag::kShows, sid);
+    }
   }
   return items;
 }

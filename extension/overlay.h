@@ -16,6 +16,8 @@ struct OverlayOptions {
   Rgba symmetry_colour_ = 0xe0218affu;
   /// Stroke width as a fraction of the scene size (default 0.002).
   double stroke_width_ = 0.002;
+  /// Most symmetries drawn, those of largest coverage first (default 12; 0 draws all).
+  int max_drawn_symmetries_ = 12;
 };
 
 /// Colour of class `index` (a fixed palette of 10 distinguishable colours, cycled).

@@ -193,7 +193,14 @@ TEST_CASE("the overlay is one locked layer, drawn last, items naming what they s
   CHECK(std::string(overlay.attribute("sodipodi:insensitive").value()) == "true");
   CHECK(std::string(overlay.attribute("inkscape:label").value()) == "vecsym detections");
   std::multiset<std::string> shown;
-  for (auto item : overlay.children()) shown.insert(item.attribute("vecsym:shows").value());
+  std::string order_label;  // the text beside a rotation centre, which names no finding of its own
+  for (auto item : overlay.children()) {
+    if (std::string(item.name()) == "text") {
+      order_label += item.text().get();
+      continue;
+    }
+    shown.insert(item.attribute("vecsym:shows").value());
+  }
   CHECK(shown == std::multiset<std::string>{"a1", "a2", "e1", "e2", "e3", "e4", "e5", "e6", "s1", "s2", "s3"});
   auto path = overlay.find_child_by_attribute("vecsym:shows", "a1");
   CHECK(std::string(path.attribute("vecsym:elements").value()) == "e1 e2 e3");
@@ -214,6 +221,7 @@ TEST_CASE("the overlay is one locked layer, drawn last, items naming what they s
   CHECK(std::string(axis.attribute("d").value()).rfind("M 35 ", 0) == 0);
   auto rot = overlay.find_child_by_attribute("vecsym:shows", "s2");
   CHECK(std::string(rot.attribute("vecsym:order").value()) == "4");
+  CHECK(order_label == "\u00d74");
 }
 
 TEST_CASE("ids are unique and never collide with existing ones") {

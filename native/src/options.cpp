@@ -76,6 +76,13 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"max-order", "largest rotation order tried", &o.symmetry_.max_order_});
   v(OptionInfo{"order-tolerance", "angle tolerance in degrees for rotation orders",
                &o.symmetry_.order_tolerance_deg_});
+  // Which symmetries are reported (intrinsic, group, global; docs/design.md).
+  v(OptionInfo{"pair-symmetries", "also report maps verified between one pair of elements only",
+               &o.symmetry_.pair_symmetries_});
+  v(OptionInfo{"global-coverage", "least share of the art's length in the support of a global symmetry",
+               &o.symmetry_.global_coverage_});
+  v(OptionInfo{"min-pair-share", "least covered share of an element for it to count in a symmetry's structure",
+               &o.symmetry_.min_pair_share_});
   // Elements (§4.4).
   v(OptionInfo{"element-tolerance", "d_eps of Eq. 3, fraction of scene size (paper: 1/100)",
                &o.element_.distance_tolerance_});

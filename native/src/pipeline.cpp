@@ -80,20 +80,21 @@ Detection detect(const Document& document, const DetectOptions& options) {
   };
   std::future<double> symmetry_ms;
   if (options.symmetries_ && go_on("symmetry"))  // nothing but the report reads them
-    symmetry_ms = std::async(threads > 1 && options.arrangements_ ? std::launch::async : std::launch::deferred,
+    symmetry_ms = std::async(threads > 1 ? std::launch::async : std::launch::deferred,
                              find_symmetries);
   clock.skip();
-  if (options.arrangements_ && go_on("elements")) {
+  // Elements are found for symmetries too: what a symmetry maps onto itself is told in elements.
+  if ((options.arrangements_ || options.symmetries_) && go_on("elements")) {
     d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, limited);
     if (deadline.expired()) d.stopped_at_ = "elements";  // cut short inside the stage
     if (options.arrangement_.glide_) join_mirrored_classes(d.samples_, d.elements_);
     if (options.arrangement_.hierarchy_) add_groups(d.elements_, options.arrangement_);
     clock.lap("elements");
-    if (go_on("arrangements")) {
+    if (options.arrangements_ && go_on("arrangements")) {
       d.arrangements_ = find_arrangements(d.elements_, options.arrangement_, d.scene_.size_);
       clock.lap("arrangements");
     }
-    if (options.unwarping_ && go_on("unwarp")) {
+    if (options.arrangements_ && options.unwarping_ && go_on("unwarp")) {
       detect_unwarped(d, limited, deadline);
       clock.lap("unwarp");
     }
@@ -101,6 +102,9 @@ Detection detect(const Document& document, const DetectOptions& options) {
   if (symmetry_ms.valid()) {
     d.timing_ms_["symmetry"] = symmetry_ms.get();
     if (symmetry_cut) d.stopped_at_ = "symmetry";  // the first stage cut, in pipeline order
+    clock.skip();
+    d.symmetries_ = name_symmetries(std::move(d.symmetries_), d.scene_, d.samples_, d.elements_, options.symmetry_);
+    clock.lap("structure");
   }
   clock.finish();
   return d;

@@ -79,6 +79,7 @@ json symmetry_json(const Scene& scene, const Symmetry& s, std::size_t index) {
       j["center"] = point(s.center_);
       j["angle"] = clean(s.angle_deg_);
       j["order"] = std::max(0, s.order_);
+      j["dihedral"] = std::max(0, s.dihedral_);
       break;
     case SymmetryType::kTranslation:
       j["vector"] = point(s.vector_);
@@ -92,6 +93,9 @@ json symmetry_json(const Scene& scene, const Symmetry& s, std::size_t index) {
   j["support"] = sources(scene, s.support_);
   j["elements"] = id_list(s.elements_, element_id);
   j["score"] = clean(s.score_);
+  j["kind"] = to_string(s.kind_);
+  j["coverage"] = clean(s.coverage_);
+  j["class"] = s.class_ >= 0 ? json(class_id(std::size_t(s.class_))) : json(nullptr);
   return j;
 }
 

@@ -266,15 +266,19 @@ class Detector {
                  bl = o_.bandwidth_log_scale_;
     std::vector<double> pts;
     std::vector<std::size_t> owner;  // match index per point
+    std::vector<char> flipped;       // per point: the canonical parameters invert the match
     std::size_t dim = 0;
+    bool flip = false;
     auto add = [&](std::initializer_list<double> v, std::size_t m) {
       pts.insert(pts.end(), v.begin(), v.end());
       owner.push_back(m);
+      flipped.push_back(flip);
     };
     for (std::size_t m = 0; m < matches_.size(); ++m) {
       const Match& match = matches_[m];
       if (match.type_ != type) continue;
       const Params p = params_of(type, match.transform_, ref_);
+      flip = inverted(type, match.transform_);
       switch (type) {
         case SymmetryType::kReflection:
           dim = 2;
@@ -338,12 +342,51 @@ class Detector {
       std::sort(seeds.begin(), seeds.end());
       seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
       if (int(seeds.size()) < o_.min_cluster_size_) continue;
+      if (!o_.pair_symmetries_ && one_pair(mode.members_, owner, flipped)) continue;
       Candidate cand;
       cand.params_ = p;
       cand.seeds_ = std::move(seeds);
       out.push_back(std::move(cand));
     }
     return out;
+  }
+
+  /// True when the canonical parameters of type `type` describe the inverse of `t` (rotations
+  /// by −θ, translations by −v, shrinking scalings): the match then runs from j to i.
+  static bool inverted(SymmetryType type, const Affine& t) {
+    switch (type) {
+      case SymmetryType::kReflection: return false;  // an involution
+      case SymmetryType::kRotation: return rotation_angle(t) < 0;
+      case SymmetryType::kTranslation: return t[4] < 0 || (t[4] == 0 && t[5] < 0);
+      case SymmetryType::kScaling: return similarity_scale(t) < 1;
+    }
+    return false;
+  }
+
+  /// A mode whose matches all carry one shape onto one other shape (in the direction of the
+  /// canonical map) is a map between one pair: not reported (SymmetryOptions::pair_symmetries_),
+  /// so not verified either. Shapes stand in for elements here, which are not known yet: a
+  /// motif drawn as several shapes gives several pairs and is verified, and the naming stage
+  /// (name_symmetries) decides. A pair whose matches are fewer than a tenth of the mode's (and
+  /// than min_cluster_size_) is noise, not a second pair.
+  bool one_pair(const std::vector<std::size_t>& members, const std::vector<std::size_t>& owner,
+                const std::vector<char>& flipped) const {
+    std::map<std::pair<std::size_t, std::size_t>, int> pairs;
+    for (std::size_t k : members) {
+      const Match& m = matches_[owner[k]];
+      std::size_t a = shape_[curve_of(m.i_)], b = shape_[curve_of(m.j_)];
+      if (flipped[k]) std::swap(a, b);
+      ++pairs[{a, b}];
+    }
+    const int least = std::max(o_.min_cluster_size_, int(members.size() / 10));
+    int significant = 0;
+    bool across = false;
+    for (const auto& [pair, n] : pairs) {
+      if (n < least) continue;
+      ++significant;
+      across = pair.first != pair.second;
+    }
+    return significant == 1 && across;
   }
 
   bool trivial(const Params& p) const {
@@ -667,6 +710,10 @@ class Detector {
     return total > 0 ? hit / total : 0.0;
   }
 
+  /// Angle tolerance of order n: the option, but at most a tenth of the step 360/n, so that
+  /// n and n + 1 stay apart for any order (the verification of every power decides between them).
+  double order_tolerance(int n) const { return std::min(o_.order_tolerance_deg_, 36.0 / n); }
+
   /// Rotations about one centre: the smallest angle generates the others; when some power of it
   /// closes the circle (m·360/n) and every power maps the patches onto the art, report order n.
   std::vector<Candidate> merge_rotations(std::vector<Candidate> in) const {
@@ -694,26 +741,40 @@ class Detector {
       // Order: the smallest n with base angle ≈ m·360/n, gcd(m, n) = 1, whose powers all verify.
       const double angle = base.params_.angle_;
       int order = 0;
-      for (int n = 2; n <= o_.max_order_ && !order; ++n) {
-        const int m = int(std::lround(angle * n / 360.0));
-        if (m < 1 || std::gcd(m, n) != 1 || std::abs(angle - 360.0 * m / n) > o_.order_tolerance_deg_)
-          continue;
-        bool all = true;
-        for (int k = 1; k < n && all; ++k)
-          all = coverage(rotation_about(base.params_.center_, 2 * kPi * k / n), patch) >= 0.5;
-        if (all) order = n;
+      // On the patches of the whole group, then on the base's own: a square's quarter turn is
+      // cyclic on the square even where a half turn about its centre also maps a row of squares.
+      std::vector<std::uint32_t> own = base.a_;
+      std::sort(own.begin(), own.end());
+      bool whole = false;  // the order holds on the patches of the whole group
+      for (const std::vector<std::uint32_t>* on : {&patch, &own}) {
+        for (int n = 2; n <= o_.max_order_ && !order; ++n) {
+          const int m = int(std::lround(angle * n / 360.0));
+          if (m < 1 || std::gcd(m, n) != 1 || std::abs(angle - 360.0 * m / n) > order_tolerance(n))
+            continue;
+          bool all = true;
+          for (int k = 1; k < n && all; ++k)
+            all = coverage(rotation_about(base.params_.center_, 2 * kPi * k / n), *on) >= 0.5;
+          if (all) order = n;
+        }
+        whole = order && on == &patch;
+        if (order || on == &own || own.size() == patch.size()) break;
       }
       // Members that are multiples of the generator are the same symmetry group: merge them.
       const double unit = order ? 360.0 / order : angle;
+      const double within = order ? order_tolerance(order) : o_.order_tolerance_deg_;
       for (std::size_t h : group) {
         if (h == g) continue;
         const double r = in[h].params_.angle_ / unit;
-        bool multiple = std::abs(r - std::round(r)) * unit < o_.order_tolerance_deg_;
+        bool multiple = std::abs(r - std::round(r)) * unit < within;
         if (!multiple && order) {
           const double back = (360.0 - in[h].params_.angle_) / unit;
-          multiple = std::abs(back - std::round(back)) * unit < o_.order_tolerance_deg_;
+          multiple = std::abs(back - std::round(back)) * unit < within;
         }
         if (!multiple) continue;
+        // Unless the order holds on the whole group, a multiple joins the base only where the
+        // base carries the multiple's patch too (a partial ring's steps); a half turn about a square's centre
+        // that maps a row of squares is no power of the square's own quarter turn.
+        if (!whole && coverage(base.transform_, in[h].a_) < 0.5) continue;
         used[h] = 1;
         base.a_.insert(base.a_.end(), in[h].a_.begin(), in[h].a_.end());
         base.b_.insert(base.b_.end(), in[h].b_.begin(), in[h].b_.end());

@@ -1,0 +1,220 @@
+/// The symmetries a designer would name (symmetry_structure.cpp): kinds, elements, coverage,
+/// pair maps left out, a class's own symmetries once, D_n, orders of any n, through the whole
+/// pipeline on generated SVG with known truth.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <2geom/transforms.h>
+
+#include "support/scenes.h"
+#include "vecsym/pipeline.h"
+#include "vecsym/symmetry.h"
+
+using namespace vecsym;
+using vecsym::testing::Encoding;
+using vecsym::testing::GeneratedScene;
+using vecsym::testing::run_detect;
+
+namespace {
+
+Affine about(Point c, const Affine& linear) { return Geom::Translate(-c) * linear * Geom::Translate(c); }
+
+std::string describe(const Detection& d) {
+  std::string out;
+  char buf[240];
+  for (const Symmetry& s : d.symmetries_) {
+    std::snprintf(buf, sizeof buf,
+                  "%s %s elements %zu coverage %.3f order %d dihedral %d class %ld angle %.2f centre (%.1f %.1f) "
+                  "score %.2f\n",
+                  to_string(s.type_), to_string(s.kind_), s.elements_.size(), s.coverage_, s.order_,
+                  s.dihedral_, s.class_, s.angle_deg_, s.center_[0], s.center_[1], s.score_);
+    out += buf;
+  }
+  return out;
+}
+
+int count(const Detection& d, SymmetryType type) {
+  int n = 0;
+  for (const Symmetry& s : d.symmetries_) n += s.type_ == type;
+  return n;
+}
+
+/// A regular star polygon {n/k} (k = 1: the polygon) about `c`, radius r: one closed path, or
+/// with `clones` one spike in <defs> and n <use> clones turned about the centre (as Inkscape's
+/// Transform dialog or Tiled Clones make them).
+std::string star_svg(int n, int k, Point c, double r, double turn, bool clones) {
+  auto corner = [&](int i) {
+    const double a = turn + 2 * kPi * double(i) * k / n;
+    return c + r * Point(std::cos(a), std::sin(a));
+  };
+  std::string body;
+  char buf[200];
+  if (clones) {  // one spike (half edge, corner, half edge) in <defs>, turned by <use> clones
+    const Point a = 0.5 * (corner(-1) + corner(0)), b = corner(0), e = 0.5 * (corner(0) + corner(1));
+    std::snprintf(buf, sizeof buf, "<defs><path id=\"spike\" d=\"M %.6f %.6f L %.6f %.6f L %.6f %.6f\"/></defs>\n",
+                  a[0], a[1], b[0], b[1], e[0], e[1]);
+    body += buf;
+    for (int i = 0; i < n; ++i) {
+      std::snprintf(buf, sizeof buf, "<use xlink:href=\"#spike\" transform=\"rotate(%.9f %.6f %.6f)\"/>\n",
+                    360.0 * double(i) * k / n, c[0], c[1]);
+      body += buf;
+    }
+  } else {
+    body = "<path d=\"M";
+    for (int i = 0; i < n; ++i) {
+      const Point p = corner(i);
+      std::snprintf(buf, sizeof buf, " %.6f %.6f", p[0], p[1]);
+      body += buf;
+      if (i == 0) body += " L";
+    }
+    body += " Z\"/>\n";
+  }
+  return "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"1000\" height=\"1000\" viewBox=\"0 0 1000 1000\">"
+         "<g style=\"fill:none;stroke:#000;stroke-width:1\">\n" + body + "</g></svg>\n";
+}
+
+}  // namespace
+
+TEST_CASE("a map between one pair of elements is not reported, and --pair-symmetries lists it",
+          "[symmetry-structure]") {
+  GeneratedScene g;
+  const auto m = vecsym::testing::motif("hook");
+  const Affine pose = Geom::Scale(90) * Geom::Translate(250, 300);
+  g.place(m, {pose, pose * about(Point(500, 500), Geom::Rotate(1.1)) * Geom::Translate(80, 40)}, Encoding::kPaths, 0);
+  const Detection d = run_detect(g.svg());
+  INFO(describe(d));
+  CHECK(d.symmetries_.empty());
+  DetectOptions pairs;
+  pairs.symmetry_.pair_symmetries_ = true;
+  const Detection p = run_detect(g.svg(), pairs);
+  INFO(describe(p));
+  REQUIRE_FALSE(p.symmetries_.empty());
+  for (const Symmetry& s : p.symmetries_) {
+    CHECK(s.kind_ == SymmetryKind::kPair);
+    CHECK(s.elements_.size() == 2);
+  }
+}
+
+TEST_CASE("twelve leaves along a curve: no symmetry of a group", "[symmetry-structure]") {
+  GeneratedScene g;
+  const auto curve = vecsym::testing::sine_curve(Point(60, 500), 880, 140, 1.2, 0.1);
+  g.place(vecsym::testing::motif("leaf"), vecsym::testing::along(curve, 12, 20, 72, 40), Encoding::kPaths, 0);
+  const Detection d = run_detect(g.svg());
+  INFO(describe(d));
+  CHECK(d.elements_.classes_.size() == 1);
+  for (const Symmetry& s : d.symmetries_) CHECK(s.kind_ == SymmetryKind::kIntrinsic);
+}
+
+TEST_CASE("ten squares in a row: one translation, and the squares' own D4 once for their class",
+          "[symmetry-structure]") {
+  GeneratedScene g;
+  vecsym::testing::Motif square;
+  square.name_ = "square";
+  square.paths_ = Geom::PathVector(Geom::Path(Geom::Rect(Point(-0.5, -0.5), Point(0.5, 0.5))));
+  std::vector<Affine> poses;
+  const Point step(85, 12);
+  for (int k = 0; k < 10; ++k) poses.push_back(Geom::Scale(50) * Geom::Rotate(0.3) * Geom::Translate(Point(80, 300) + step * k));
+  g.place(square, poses, Encoding::kPaths, 0);
+  const Detection d = run_detect(g.svg());
+  INFO(describe(d));
+  REQUIRE(count(d, SymmetryType::kTranslation) == 1);
+  CHECK(count(d, SymmetryType::kScaling) == 0);
+  CHECK(count(d, SymmetryType::kReflection) == 0);  // the D4 rotation stands for the axes
+  REQUIRE(count(d, SymmetryType::kRotation) == 1);
+  for (const Symmetry& s : d.symmetries_) {
+    if (s.type_ == SymmetryType::kTranslation) {
+      CHECK(s.kind_ != SymmetryKind::kIntrinsic);  // a group, global when the row is the whole drawing
+      CHECK(s.kind_ != SymmetryKind::kPair);
+      CHECK(std::min(Geom::L2(s.vector_ - step), Geom::L2(s.vector_ + step)) < 2.0);
+      CHECK(s.elements_.size() == 10);
+    } else {
+      CHECK(s.kind_ == SymmetryKind::kIntrinsic);
+      CHECK(s.order_ == 4);
+      CHECK(s.dihedral_ == 4);
+      CHECK(s.class_ == 0);
+      CHECK(s.elements_.size() == 10);
+    }
+  }
+}
+
+TEST_CASE("a ring of twelve: one rotation of order 12 over all of them, also with the scene turned",
+          "[symmetry-structure]") {
+  for (double spin : {0.0, 0.7}) {
+    INFO("scene turned by " << spin);
+    GeneratedScene g;
+    const Point centre(500, 500);
+    const Affine pose = Geom::Scale(60) * Geom::Translate(centre + Point(0, -300));
+    std::vector<Affine> poses;
+    for (int k = 0; k < 12; ++k) poses.push_back(pose * about(centre, Geom::Rotate(2 * kPi * k / 12 + spin)));
+    g.place(vecsym::testing::motif("drop"), poses, Encoding::kUse, 0);
+    const Detection d = run_detect(g.svg());
+    INFO(describe(d));
+    REQUIRE(d.symmetries_.size() == 1);
+    const Symmetry& s = d.symmetries_[0];
+    CHECK(s.type_ == SymmetryType::kRotation);
+    CHECK(s.order_ == 12);
+    CHECK(s.dihedral_ == 0);
+    CHECK(Geom::L2(s.center_ - centre) < 2.0);
+    CHECK(s.kind_ == SymmetryKind::kGlobal);
+    CHECK(s.elements_.size() == 12);
+    CHECK(s.coverage_ > 0.9);
+  }
+}
+
+TEST_CASE("regular polygons and star polygons: order N and its N axes as D_N, nothing else",
+          "[symmetry-structure]") {
+  struct Case { int n, k; bool clones; };
+  // Polygons while their corners turn by more than SampleOptions::corner_angle_ (10°: N < 36);
+  // stars {N/k} with sharp spikes up to N = 120.
+  const Case cases[] = {{3, 1, false}, {5, 2, false}, {6, 1, true}, {8, 3, false}, {12, 5, true},
+                        {25, 1, false}, {31, 7, false}, {30, 1, true}, {48, 17, true}, {61, 30, false},
+                        {97, 48, false}, {120, 49, false}};
+  for (const Case& c : cases) {
+    INFO("{" << c.n << "/" << c.k << "}" << (c.clones ? " as clones" : " as one path"));
+    const auto start = std::chrono::steady_clock::now();
+    const Detection d = run_detect(star_svg(c.n, c.k, Point(500, 500), 400, 0.2, c.clones));
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    WARN("{" << c.n << "/" << c.k << "}" << (c.clones ? " clones" : "") << ": " << ms << " ms, "
+             << d.symmetries_.size() << " symmetries");
+    INFO(describe(d));
+    REQUIRE(d.symmetries_.size() == 1);
+    const Symmetry& s = d.symmetries_[0];
+    CHECK(s.type_ == SymmetryType::kRotation);
+    CHECK(s.order_ == c.n);
+    CHECK(s.dihedral_ == c.n);
+    CHECK(Geom::L2(s.center_ - Point(500, 500)) < 2.0);
+  }
+}
+
+TEST_CASE("every symmetry says what it covers, and the list is sorted by coverage", "[symmetry-structure]") {
+  GeneratedScene g;
+  const Point centre(300, 300);
+  const Affine pose = Geom::Scale(50) * Geom::Translate(centre + Point(0, -180));
+  std::vector<Affine> ring;
+  for (int k = 0; k < 6; ++k) ring.push_back(pose * about(centre, Geom::Rotate(2 * kPi * k / 6)));
+  g.place(vecsym::testing::motif("paisley"), ring, Encoding::kPaths, 0);
+  std::vector<Affine> row;
+  for (int k = 0; k < 4; ++k) row.push_back(Geom::Scale(40) * Geom::Rotate(0.4) * Geom::Translate(Point(620, 700) + Point(90, 20) * k));
+  g.place(vecsym::testing::motif("hook"), row, Encoding::kPaths, 1);
+  g.place(vecsym::testing::motif("heart"), {Geom::Scale(90) * Geom::Translate(750, 250)}, Encoding::kPaths, 2);
+  const Detection d = run_detect(g.svg());
+  INFO(describe(d));
+  REQUIRE(d.symmetries_.size() == 3);
+  for (std::size_t k = 0; k < d.symmetries_.size(); ++k) {
+    const Symmetry& s = d.symmetries_[k];
+    CHECK(s.coverage_ > 0);
+    CHECK(s.coverage_ <= 1);
+    if (k > 0) CHECK(s.coverage_ <= d.symmetries_[k - 1].coverage_);
+  }
+  CHECK(d.symmetries_[0].type_ == SymmetryType::kRotation);
+  CHECK(d.symmetries_[0].elements_.size() == 6);
+  CHECK(d.symmetries_[0].kind_ == SymmetryKind::kGlobal);  // the ring is most of the art
+  CHECK(count(d, SymmetryType::kTranslation) == 1);
+  CHECK(count(d, SymmetryType::kReflection) == 1);
+  for (const Symmetry& s : d.symmetries_)
+    if (s.type_ == SymmetryType::kReflection) CHECK(s.kind_ == SymmetryKind::kIntrinsic);
+}
