@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Validate vecsym reports against the shared contract's JSON Schema.
+"""Validate vecsym reports against their JSON Schema (tests/data/contract/report.schema.json).
 
 usage: validate_report.py REPORT.json [REPORT.json ...]   ('-' reads stdin)
 Prints one line per invalid report and exits 1 if any is invalid.
