@@ -1,4 +1,4 @@
-# Benchmark programs (issue 7): programs that print numbers, not tests.
+# Benchmark programs (docs/performance.md): programs that print numbers, not tests.
 #   vecsym_bench        times `vecsym detect` on drawings and generated scenes, prints the tables
 #   vecsym_bench_scene  writes a generated scene of N elements (also handy for profiling)
 # The test scene generator is compiled in directly (vecsym_test_main would pull Catch2's main).

@@ -1,7 +1,7 @@
 // vecsym_bench: times the whole `vecsym detect --format=json` process on real drawings and on
-// generated scenes of growing size, next to a no-op inkex effect, and prints the tables of
-// issue 7 (wall time, stages, peak RSS, counts, log-log slope, targets). Always exits 0 once
-// the tables are printed: a benchmark reports, it does not judge.
+// generated scenes of growing size, next to a no-op inkex effect, and prints its tables (wall
+// time, stages, peak RSS, counts, log-log slope, targets; docs/performance.md). Always exits 0
+// once the tables are printed: a benchmark reports, it does not judge.
 #include <unistd.h>
 
 #include <cmath>
@@ -52,7 +52,7 @@ constexpr int kDefaultStageRuns = 3;
 constexpr const char* kSeriesDefaults = "defaults";  ///< plain `vecsym detect --format=json`
 constexpr const char* kSeriesPerTile = "per-tile";   ///< scene-size fractions scaled to one tile
 
-// Targets of issue 7.
+// Performance targets (docs/performance.md): informative, never the exit code.
 constexpr double kWreathMedianMs = 50.0;
 constexpr double kWreathSpeedup = 5.0;
 constexpr int kLargeN = 3000;
@@ -202,7 +202,7 @@ void print_slopes(const std::vector<Row>& rows, const std::vector<std::string>& 
 }
 
 void print_targets(const std::vector<Row>& rows, const std::vector<std::string>& series) {
-  std::cout << "\nTargets (issue 7; informative, the exit code does not depend on them)\n";
+  std::cout << "\nTargets (informative, the exit code does not depend on them)\n";
   Table t({"target", "measured", "limit", "result"});
   auto verdict = [](std::optional<double> v, bool pass) { return !v ? "n/a" : pass ? "PASS" : "FAIL"; };
   auto add = [&](const std::string& name, std::optional<double> v, const std::string& unit, bool at_most,
@@ -257,7 +257,7 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
 int main(int argc, char** argv) {
   using namespace vecsym::bench;
   CLI::App app{"vecsym_bench: wall time, stages, peak RSS and counts of `vecsym detect --format=json`, "
-               "next to a no-op inkex effect (issue 7)"};
+               "next to a no-op inkex effect"};
   BenchConfig config;
   config.exe_ = VECSYM_BENCH_EXE;
   config.python_ = "/usr/bin/python3";

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A no-op inkex effect: parses the document and writes it back unchanged (issue 7's peer).
+"""A no-op inkex effect: parses the document and writes it back unchanged (the benchmark's peer).
 
 Run as: PYTHONPATH=/usr/share/inkscape/extensions /usr/bin/python3 inkex_noop.py FILE > out.svg
 """

@@ -52,7 +52,7 @@ std::vector<std::string> detect_argv(const BenchConfig& config, const Case& c, b
 /// Run every measurement of one case.
 CaseResult measure_case(const Case& c, const BenchConfig& config);
 
-/// Pipeline order for stage names (DESIGN.md); names not listed follow alphabetically.
+/// Pipeline order for stage names (docs/design.md "Pipeline"); names not listed follow alphabetically.
 std::vector<std::string> pipeline_order(std::vector<std::string> stages);
 
 }  // namespace vecsym::bench

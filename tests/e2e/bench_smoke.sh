@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI smoke run of the benchmark (issue 7): builds vecsym_bench and runs it once with --quick
+# CI smoke run of the benchmark (docs/performance.md): builds vecsym_bench and runs it once with --quick
 # (N <= 100, one run each). Asserts nothing about time: only that it exits 0 and prints its tables.
 # Arguments (tests/CMakeLists.txt): VECSYM_EXE SOURCE_DIR WORK_DIR
 set -euo pipefail
