@@ -1,5 +1,5 @@
 // `vecsym detect`: find symmetries, elements and arrangements; write the tagged SVG or the JSON
-// report (shared/contract/REPORT.md).
+// report (docs/report-format.md).
 #include <memory>
 
 #include "clear.h"

@@ -1,5 +1,5 @@
 #pragma once
-/// "With no tagged arrangement in the selection, run detection on the selection first" (issue 6):
+/// With no tagged arrangement in the selection, detection runs on the selection first:
 /// Edit, Brush and Clone call this, then read the records the tagging wrote.
 #include <string>
 #include <vector>

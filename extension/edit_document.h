@@ -1,5 +1,5 @@
 #pragma once
-/// Edit, Brush and Clone on a tagged document (issue 6, paper §5.1): the document-level steps
+/// Edit, Brush and Clone on a tagged document (paper §5.1): the document-level steps
 /// between reading the stored records and writing transforms back. The commands
 /// (edit_command.cpp, brush_command.cpp, clone_command.cpp) add the command line and the
 /// "detect first" fallback.

@@ -1,6 +1,6 @@
 #pragma once
-/// Fresh XML ids that never collide with an id already in the document (DESIGN.md
-/// "SVG written back": new ids never collide with existing ones).
+/// Fresh XML ids that never collide with an id already in the document (docs/design.md
+/// "SVG written back — invariants").
 #include <string>
 #include <string_view>
 #include <unordered_set>

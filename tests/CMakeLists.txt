@@ -40,8 +40,8 @@ foreach(script ${VECSYM_E2E})
            COMMAND bash ${script} $<TARGET_FILE:vecsym> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e-${name})
   set_tests_properties(e2e:${name} PROPERTIES TIMEOUT 900)
 endforeach()
-# The fixed sample of 300 openclipart files (issue 8): two detect processes at a time, up to 60 s
-# a file. Labelled `sweep` so that the sanitizer pass of tests/setup.sh can leave it out.
+# The fixed sample of 300 openclipart files (docs/testing.md): two detect processes at a time,
+# up to 60 s a file. Labelled `sweep` so that the sanitizer pass of tests/setup.sh can leave it out.
 set_tests_properties(e2e:sweep_sample PROPERTIES TIMEOUT 3600 PROCESSORS 2 LABELS sweep)
 
 # The fuzz corpus (crashers found by the fuzzer included) replayed through the fuzz target, in

@@ -40,7 +40,7 @@ case "$mode" in
     ;;
   test)
     ctest --test-dir "$build" --output-on-failure -j"$jobs"
-    # The same unit and end-to-end tests again in an ASan+UBSan build (issue 8), -O1 with asserts
+    # The same unit and end-to-end tests again in an ASan+UBSan build, -O1 with asserts
     # on (no NDEBUG). Excluded: the benchmark smoke run (the sanitizer tree builds no benchmarks)
     # and the openclipart sample (label `sweep`: 300 files, the release pass runs it).
     # Only our executable and test programs are instrumented; Inkscape and its Python run

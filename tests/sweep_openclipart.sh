@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The openclipart sweep (issue 8): `vecsym detect` over every SVG of Debian's openclipart-svg
+# The openclipart sweep (docs/testing.md): `vecsym detect` over every SVG of Debian's openclipart-svg
 # (7,458 distinct files; the other ~660 `.svg` paths are symlinks to these and are not run twice).
 # For each file: exit status and stderr as specified (0 and empty stderr, or 2 with exactly one
 # line and empty stdout), the output parses as XML (xmllint), the JSON report validates
@@ -58,7 +58,7 @@ tag=all; [ "$sample_only" = 1 ] && tag=sample
 run=$work/run-$tag
 mkdir -p "$run"
 find "$dir" -name '*.svg' -type f | LC_ALL=C sort > "$run/all.txt"
-# The fixed random sample of 300 for the render check (seed 8: the issue number).
+# The fixed random sample of 300 for the render check (seed 8).
 "$here/sweep_check.py" sample 300 8 "$run/all.txt" | LC_ALL=C sort > "$work/sample.txt"
 if [ "$sample_only" = 1 ]; then cp "$work/sample.txt" "$run/list.txt"; else cp "$run/all.txt" "$run/list.txt"; fi
 if [ -n "$shard" ]; then

@@ -1,4 +1,4 @@
-// Glide reflections along paths (paper §4.5 future work; issue 5): phantoms of consecutive
+// Glide reflections along paths (paper §4.5 future work): phantoms of consecutive
 // mirrored elements, mirror-image classes joined, alternating leaves through the whole pipeline.
 #include <catch2/catch.hpp>
 
@@ -67,7 +67,7 @@ TEST_CASE("alternating mirrored elements are one glide arrangement, in order") {
   for (const Arrangement& a : find_arrangements(elements, options)) CHECK(a.elements_.size() < 8);
 }
 
-TEST_CASE("alternating mirrored leaves along curves and rings (issue 5)") {
+TEST_CASE("alternating mirrored leaves along curves and rings") {
   for (const char* name : {"glide-curve", "glide-ring"}) {
     const auto& c = testing::offset_category(name);
     const testing::ComparisonRow row = testing::compare({c}, {}).front();

@@ -1,4 +1,4 @@
-// Hierarchical arrangements (paper §4.5 future work, Fig. 13; issue 5): groups of two different
+// Hierarchical arrangements (paper §4.5 future work, Fig. 13): groups of two different
 // symbols at one relative pose become group elements; their arrangement is reported once.
 #include <catch2/catch.hpp>
 
@@ -55,7 +55,7 @@ TEST_CASE("two classes alternating at equal steps are not groups") {
   CHECK(elements.classes_.size() == 2);
 }
 
-TEST_CASE("groups of two symbols around rings (issue 5, Fig. 13)") {
+TEST_CASE("groups of two symbols around rings (Fig. 13)") {
   const testing::ComparisonRow row = testing::compare({testing::offset_category("hierarchy-ring")}, {}).front();
   const testing::CategoryTally &on = row.on_, &off = row.off_;
   std::printf("%s\n", testing::comparison_line(row).c_str());
@@ -67,7 +67,7 @@ TEST_CASE("groups of two symbols around rings (issue 5, Fig. 13)") {
 // Along S-curves the element stage may put both symbols (and a distractor) into one class, the
 // smaller symbol as a scaled or mirrored copy of the other: add_groups tells the two kinds apart
 // by scale and handedness.
-TEST_CASE("groups of two symbols along curves (issue 5, Fig. 13)") {
+TEST_CASE("groups of two symbols along curves (Fig. 13)") {
   const testing::ComparisonRow row = testing::compare({testing::offset_category("hierarchy-curve")}, {}).front();
   const testing::CategoryTally &on = row.on_, &off = row.off_;
   std::printf("%s\n", testing::comparison_line(row).c_str());

@@ -1,4 +1,4 @@
-// Offset paths (paper §6, the T shapes; issue 5): the path at a fixed offset from the centroids,
+// Offset paths (paper §6, the T shapes): the path at a fixed offset from the centroids,
 // estimated from the element frames; generated T-shape scenes through the whole pipeline.
 #include <catch2/catch.hpp>
 
@@ -81,7 +81,7 @@ TEST_CASE("elements offset from a bending path are one arrangement, its path the
   for (const Arrangement& a : find_arrangements(elements, options)) CHECK(a.elements_.size() < 7);
 }
 
-TEST_CASE("T shapes offset by 1-2 sizes along bending curves and rings (issue 5)") {
+TEST_CASE("T shapes offset by 1-2 sizes along bending curves and rings") {
   for (const char* name : {"offset-curve", "offset-ring"}) {
     const auto& c = testing::offset_category(name);
     const auto on = testing::run_category(c);

@@ -1,7 +1,8 @@
-// Arrangements end to end (issue 3, "Done when"): generated SVG scenes with ground truth through
+// Arrangements end to end: generated SVG scenes with ground truth through
 // the whole pipeline (vecsym::detect). Per category at least 90% of the true arrangements are
 // recovered, at most one false arrangement per ten scenes, element centroids within 1% of the
-// scene size. Prints the table. Then issue 5's on/off comparison of every category.
+// scene size. Prints the table. Then the on/off comparison of the capabilities past the paper on
+// every category.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -131,7 +132,7 @@ const std::map<std::string, Maker>& makers() {
   return m;
 }
 
-/// Issue 3's categories as rows of the scene table (defaults, no capability of their own).
+/// The paper's categories as rows of the scene table (defaults, no capability of their own).
 std::vector<SceneCategory> earlier_categories() {
   std::vector<SceneCategory> rows;
   for (const auto& [name, make] : makers()) rows.push_back(placed_category(name, make));
@@ -166,14 +167,14 @@ TEST_CASE("arrangements end to end on generated scenes") {
   CHECK(worst <= 0.01);
 }
 
-// Issue 5's comparison, the complete table in one run: every category above (issue 3) and every
-// issue-5 category (Fig. 9, straight-line art, gaps, offset paths, glide reflections,
-// hierarchies), with every issue-5 capability on (the defaults and the row's options) and off
-// (issue5_off). A row is a name, a scene factory and the options it runs with (SceneCategory);
-// more categories are more rows. The categories above must not get worse with the capabilities
-// on; the issue-5 categories recover at least 85% of their arrangements and symmetries and fail
-// with the capabilities off.
-TEST_CASE("issue 5 capabilities on and off per category", "[evaluation]") {
+// The comparison, the complete table in one run: every category above and every category past
+// the paper's limits (Fig. 9, straight-line art, gaps, offset paths, glide reflections,
+// hierarchies), with every capability past the paper on (the defaults and the row's options) and
+// off (capabilities_off). A row is a name, a scene factory and the options it runs with
+// (SceneCategory); more categories are more rows. The categories above must not get worse with
+// the capabilities on; the categories past the paper recover at least 85% of their arrangements
+// and symmetries and fail with the capabilities off.
+TEST_CASE("un-warping, corners, gaps, offset, glide and hierarchy on and off per category", "[evaluation]") {
   std::vector<SceneCategory> rows = earlier_categories();
   const std::size_t earlier = rows.size();
   rows.push_back(fig9_category());
@@ -181,7 +182,8 @@ TEST_CASE("issue 5 capabilities on and off per category", "[evaluation]") {
   for (const SceneCategory& c : gap_categories()) rows.push_back(c);
   for (const SceneCategory& c : offset_categories()) rows.push_back(c);
   const std::vector<ComparisonRow> table = compare(rows);
-  std::printf("issue 5 capabilities on / off (scenes per category: 10, straight and gaps 12)\n%s",
+  std::printf("un-warping, corners, gaps, offset, glide and hierarchy on / off"
+              " (scenes per category: 10, straight and gaps 12)\n%s",
               comparison_table(table).c_str());
   for (std::size_t k = 0; k < table.size(); ++k) {
     const ComparisonRow& r = table[k];

@@ -1,4 +1,4 @@
-/// load_document, Document::clone, local_name: the "Bad input" catalogue of issues 2 and 8 for
+/// load_document, Document::clone, local_name: the hostile-input catalogue for
 /// the loader (empty, garbage, truncated, not SVG, prefixed root, BOM, encodings, entities).
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
-// Straight-line art (issue 5): stars, arrows and chevrons, made only of straight segments, along
-// curves, in rings and in rows, written as paths, polygons, <use>, groups. Their samples have no
+// Straight-line art (past the paper's limits): stars, arrows and chevrons, made only of straight
+// segments, along curves, in rings and in rows, written as paths, polygons, <use>, groups. Their samples have no
 // curvature (§4.2 discards them); corners (turning angle, adjacent edges) are the features. Every
 // category recovers ≥ 85% of its arrangements and symmetries, and fails with corners off.
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
 // Running independent work on several threads (native/src/parallel.h) and the promise that
-// goes with it: detection finds the same, byte for byte, on any number of threads (issue 7).
+// goes with it: detection finds the same, byte for byte, on any number of threads.
 #include <algorithm>
 #include <atomic>
 #include <fstream>

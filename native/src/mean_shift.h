@@ -21,7 +21,7 @@ struct MeanShiftOptions {
   double merge_radius_ = 0.5;
   /// Modes whose window holds less weight are dropped (default 0: keep all).
   double min_weight_ = 0.0;
-  /// Seeds not yet shifted once this has passed are dropped (default: no limit; issue 8).
+  /// Seeds not yet shifted once this has passed are dropped (default: no limit).
   Deadline deadline_;
 };
 

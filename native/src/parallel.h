@@ -1,6 +1,6 @@
 #pragma once
-/// Running independent pieces of a stage on several threads (issue 7: "use both cores where
-/// stages are independent"). Each task writes only its own result slot and callers combine the
+/// Running independent pieces of a stage on several threads (both cores where stages are
+/// independent). Each task writes only its own result slot and callers combine the
 /// slots in task order, so the output does not depend on the number of threads.
 #include <algorithm>
 #include <atomic>

@@ -1,4 +1,4 @@
-# End to end through real Inkscape 1.2 (issue 6): install into a private profile, detect on the
+# End to end through real Inkscape 1.2: install into a private profile, detect on the
 # example drawing, then Edit Arrangement with parameters (spacing, slide) on a selected leaf of
 # the wreath, export, and check where the leaves are in the exported SVG: the anchor stays, the
 # gaps between neighbours follow the spacing, and each leaf keeps its angle to the ring.

@@ -23,7 +23,7 @@ expect "$WORK/whole.svg" arrangement_labels_ok -eq 1
 expect "$WORK/whole.svg" nested_same_role -eq 0
 expect "$WORK/whole.svg" ids_unique -eq 1
 
-# Twice in one session: the second run replaces the first.
+# Twice on one document: the second run replaces the first.
 inkscape_actions "$IN" "$WORK/twice.svg" "org.vecsym.detect.noprefs;org.vecsym.detect.noprefs"
 expect "$WORK/twice.svg" overlays -eq 1
 expect "$WORK/twice.svg" nested_same_role -eq 0

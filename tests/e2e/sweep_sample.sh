@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# CI run of the openclipart sweep (issue 8): the fixed sample of 300 files, every check of
+# CI run of the openclipart sweep (docs/testing.md): the fixed sample of 300 files, every check of
 # tests/sweep_openclipart.sh. The full sweep is a documented command, not a ctest test.
 # Labelled `sweep` (tests/CMakeLists.txt): the sanitizer pass skips it.
 # Arguments (tests/CMakeLists.txt): VECSYM_EXE SOURCE_DIR WORK_DIR

@@ -1,5 +1,5 @@
 #pragma once
-/// Ground truth for arrangements and the issue's scoring rule (issue 3, "Done when"): a true
+/// Ground truth for arrangements and the scoring rule of the arrangement suites: a true
 /// arrangement is recovered when one detected arrangement holds ≥ 80% of its elements, ≥ 80% of
 /// what that one holds are those elements, and the order along the path is right (either
 /// direction; any starting point on closed rings; mirrored pairs in pair order).

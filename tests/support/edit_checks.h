@@ -1,5 +1,5 @@
 #pragma once
-/// Independent measurements for the edit and brush tests (issue 6): arc length of a point's foot
+/// Independent measurements for the edit and brush tests: arc length of a point's foot
 /// on a guide curve by brute force, orientation relative to the tangent, curve length.
 #include <map>
 #include <string>

@@ -81,7 +81,7 @@ CategoryTally run_category(const SceneCategory& category, const OptionsTweak& ex
   return tally;
 }
 
-void issue5_off(DetectOptions& options) {
+void capabilities_off(DetectOptions& options) {
   options.unwarping_ = false;
   options.match_.corners_ = false;
   options.element_.bridge_gaps_ = false;

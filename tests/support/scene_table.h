@@ -1,7 +1,8 @@
 #pragma once
-/// The table of generated scene categories (issues 3 and 5): each row a scene factory, the options
-/// it runs with and the switch that turns its capability off, and the one way every suite runs a
-/// category's scenes and tallies arrangements (issue 3's rules) and symmetries.
+/// The table of generated scene categories (the paper's and those past its limits): each row a
+/// scene factory, the options it runs with and the switch that turns its capability off, and the
+/// one way every suite runs a category's scenes and tallies arrangements (arrangement_truth.h's
+/// rule) and symmetries.
 #include <functional>
 #include <string>
 #include <vector>
@@ -25,7 +26,7 @@ struct SceneCategory {
 /// The encodings scene k uses in turn (k mod 5).
 const std::vector<Encoding>& scene_encodings();
 
-/// Scene k of a category as issue 3's suite builds it: RNG seeded from k and the category name,
+/// Scene k of a category as the arrangement suite builds it: RNG seeded from k and the category name,
 /// encoding k mod 5, 0.3% control-point jitter, the arrangement(s), then two distractors.
 GeneratedScene category_scene(const std::string& name, const SceneMaker& make, int k);
 
@@ -36,7 +37,7 @@ SceneCategory placed_category(const std::string& name, const SceneMaker& make, O
 /// What a scene and its detection looked like (truth centroids, elements, arrangements), printed.
 void dump_scene(const std::string& category, int k, const GeneratedScene& g, const Detection& d);
 
-/// Scores summed over the scenes of one category: arrangements by the rules of issue 3
+/// Scores summed over the scenes of one category: arrangements by arrangement_truth.h's rule
 /// (score_arrangements), symmetries by recall (score_symmetries, all types together).
 struct CategoryTally {
   int scenes_ = 0, truth_ = 0, recovered_ = 0, false_ = 0;
@@ -51,9 +52,9 @@ struct CategoryTally {
 /// VECSYM_DUMP set, scenes not fully recovered (or with a false arrangement) are dumped.
 CategoryTally run_category(const SceneCategory& category, const OptionsTweak& extra = {});
 
-/// Every issue-5 capability switched off: un-warping, corners, gap bridging, offset paths, glide
-/// reflections and hierarchies. The "off" column of the comparison table.
-void issue5_off(DetectOptions& options);
+/// Every capability past the paper switched off: un-warping, corners, gap bridging, offset paths,
+/// glide reflections and hierarchies. The "off" column of the comparison table.
+void capabilities_off(DetectOptions& options);
 
 /// One row of the comparison: a category with every capability on (the defaults) and off.
 struct ComparisonRow {
@@ -62,7 +63,8 @@ struct ComparisonRow {
 };
 /// Run every category both ways (`off` applied after the row's own options; empty: each row's
 /// own off_).
-std::vector<ComparisonRow> compare(const std::vector<SceneCategory>& categories, const OptionsTweak& off = issue5_off);
+std::vector<ComparisonRow> compare(const std::vector<SceneCategory>& categories,
+                                   const OptionsTweak& off = capabilities_off);
 /// The header line of comparison_table() and the line of one row: arrangements recovered and
 /// recall, symmetries recalled and recall, false arrangements, on and off.
 std::string comparison_header();

@@ -1,5 +1,5 @@
 #pragma once
-/// Generated scenes past the paper's limits (issue 5), built on the generator of scenes.h:
+/// Generated scenes past the paper's limits, built on the generator of scenes.h:
 /// the Fig. 9 scene (a second row that is regular only once straightened, §4.8), straight-line
 /// art (stars, arrows, chevrons along curves, in rings and rows), and the same scenes with gaps
 /// cut into every outline and the pieces drawn in shuffled order and direction (§5, §6).

@@ -51,7 +51,8 @@ void place_alternating(GeneratedScene& g, Rng& rng, Encoding enc, const std::str
 /// Groups of two different symbols at one relative pose, repeated along a curve (Fig. 13).
 void place_groups(GeneratedScene& g, Rng& rng, Encoding enc, const std::string& category, const GuideCurve& c,
                   int count, bool closed) {
-  // Two symbols the element stage tells apart at any scale (as in issue 3's "merged" category).
+  // Two symbols the element stage tells apart at any scale (as in the arrangement suite's
+  // "merged" category).
   const bool leaf_first = rng.integer(0, 1) == 1;
   const Motif a = motif(leaf_first ? "leaf" : "drop"), b = motif(leaf_first ? "drop" : "leaf");
   const double step = closed ? c.length() / count : rng.uniform(120, 140);

@@ -1,5 +1,5 @@
 #pragma once
-/// Generated scenes with ground truth for the second half of issue 5, past the paper's limits:
+/// Generated scenes with ground truth past the paper's limits:
 /// T shapes offset from the path they follow by 1–2 element sizes (§6), mirrored elements that
 /// alternate sides along a path (glide reflection, §4.5 future work) and groups of two different
 /// symbols repeated along a path (hierarchies, Fig. 13; the truth elements are the groups).

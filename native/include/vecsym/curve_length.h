@@ -2,8 +2,8 @@
 /// Arc length of one curve segment. Every length in vecsym goes through curve_length(), never
 /// Geom::Curve::length(): for elliptical arcs (and any curve type without a length of its own)
 /// lib2geom 1.2 integrates through GSL in Geom::length_integrating(), which never frees its
-/// gsl_integration_workspace — about 1.5 KB leaked per call, per arc, per pass (found by the
-/// sanitizer build, issue 8). Béziers keep lib2geom's own Bézier length (no GSL).
+/// gsl_integration_workspace — about 1.5 KB leaked per call, per arc, per pass (shown by the
+/// sanitizer build). Béziers keep lib2geom's own Bézier length (no GSL).
 #include <2geom/curve.h>
 
 namespace vecsym {

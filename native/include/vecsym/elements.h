@@ -60,7 +60,7 @@ struct Elements {
 
 struct ElementOptions {
   /// Element growing stops at the next match once this has passed (default: no limit); the
-  /// pipeline sets it from DetectOptions::time_limit_ (issue 8: never hang).
+  /// pipeline sets it from DetectOptions::time_limit_ (never hang).
   Deadline deadline_;
   /// d_ε of Eq. 3 as a fraction of scene size (paper: 1/100).
   double distance_tolerance_ = 0.01;

@@ -19,7 +19,7 @@ struct Match {
   Affine transform_;              ///< similarity mapping the neighbourhood of i onto that of j
   double scale_ = 1.0;            ///< s (ratio of signatures; 1 for rigid types)
   bool reversed_ = false;         ///< neighbour order reverses (i+k ↔ j−k)
-  bool corner_ = false;           ///< matched as corner features (issue "paper's limits")
+  bool corner_ = false;           ///< matched as corner features (straight-line art)
 };
 
 struct MatchOptions {

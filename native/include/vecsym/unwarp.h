@@ -53,8 +53,8 @@ struct UnwarpOptions {
   /// the paper's procedure to the letter (default false). Off, the document's elements that lie
   /// in the band are carried into straightened space rigidly and arrangements are detected among
   /// them: a rigid move keeps every shape, so these are the elements re-detection finds on the
-  /// rigidly carried curves, the only findings that map back into the document; and the
-  /// re-detection per path was most of the detection time (issue 7).
+  /// rigidly carried curves, the only findings that map back into the document; and re-detection
+  /// per path would be most of the detection time.
   bool redetect_ = false;
 };
 
