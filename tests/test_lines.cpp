@@ -1,7 +1,8 @@
 // Straight-line art (past the paper's limits): stars, arrows and chevrons, made only of straight
-// segments, along curves, in rings and in rows, written as paths, polygons, <use>, groups. Their samples have no
-// curvature (§4.2 discards them); corners (turning angle, adjacent edges) are the features. Every
-// category recovers ≥ 85% of its arrangements and symmetries, and fails with corners off.
+// segments, along curves, in rings and in rows, written as paths, polygons, <use>, groups. Their
+// samples have no curvature (§4.2 discards them); corners (turning angle, adjacent edges) are the
+// features. Every category recovers ≥ 85% of its arrangements and symmetries, and fails with
+// corners off.
 #include <catch2/catch.hpp>
 
 #include <cstdio>

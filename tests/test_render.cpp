@@ -1,8 +1,9 @@
 // "Nothing moves on screen" and "clear gives back the input" (docs/design.md "SVG written back —
 // invariants") on real drawings: the input and the tagged output with the overlay hidden render
 // pixel-identically (rsvg-convert, ImageMagick `compare -metric AE`), and clear after detect
-// equals the input after canonicalisation. Run through the executable (real detection) and through the tagger with every
-// node made an element (so that grouping is exercised whatever detection finds).
+// equals the input after canonicalisation. Run through the executable (real detection) and
+// through the tagger with every node made an element (so that grouping is exercised whatever
+// detection finds).
 #include <catch2/catch.hpp>
 
 #include <cstdio>

@@ -26,8 +26,8 @@ struct SceneCategory {
 /// The encodings scene k uses in turn (k mod 5).
 const std::vector<Encoding>& scene_encodings();
 
-/// Scene k of a category as the arrangement suite builds it: RNG seeded from k and the category name,
-/// encoding k mod 5, 0.3% control-point jitter, the arrangement(s), then two distractors.
+/// Scene k of a category as the arrangement suite builds it: RNG seeded from k and the category
+/// name, encoding k mod 5, 0.3% control-point jitter, the arrangement(s), then two distractors.
 GeneratedScene category_scene(const std::string& name, const SceneMaker& make, int k);
 
 /// A category whose scene k is category_scene(name, make, k).
