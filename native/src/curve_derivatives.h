@@ -4,7 +4,7 @@
 /// Bezier::valueAndDerivatives (Bernstein evaluation of the repeated differences), so the values
 /// are bit for bit those of Curve::pointAndDerivatives; other curves call that. Sampling evaluates
 /// the speed millions of times for its arc-length tables (§4.1), and each pointAndDerivatives call
-/// allocated two valarrays and three vectors.
+/// allocates two valarrays and three vectors.
 #include <2geom/bezier-curve.h>
 #include <2geom/curve.h>
 

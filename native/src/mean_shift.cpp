@@ -36,7 +36,7 @@ struct CellHash {
 
 /// Points sorted by grid cell, for "all points within one bandwidth" queries. The occupied
 /// cells are hashed to their range of points: a query looks up its 3^dim cells in O(1) each
-/// (a binary search over all points per cell was most of mean-shift's time at N = 3000). The
+/// (a binary search over all points per cell would be most of mean-shift's time at N = 3000). The
 /// coordinates and weights are copied in cell order, so that a query reads them in sequence.
 class Grid {
  public:

@@ -2,7 +2,7 @@
 /// Geom::PathVector ─► SVG path data (SVG 1.1 §8.3), the text lib2geom's
 /// `Geom::write_svg_path(paths, precision, false, shorthands)` gives, byte for byte, in a tenth of
 /// its time: lib2geom formats every coordinate through an std::ostringstream and copies it out
-/// (79 M of the wreath's 3.0 G instructions went to the 35 arrangement paths of its report).
+/// (that way the 35 arrangement paths of the wreath's report take 79 M instructions, this 17 M).
 /// lib2geom still walks the curves (PathSink::feed), so every curve type is written as it would.
 #include <string>
 
