@@ -20,7 +20,7 @@
 #                   into one)
 # Full sweep:  tests/sweep_openclipart.sh -j2 --exe build/vecsym --work /var/tmp/sweep   (hours)
 #   in parts:  ... --shard 0/4 --resume; ... --shard 1/4 --resume; ...; then ... --summary-only
-# Writes $work/summary.md (also printed): a Markdown table to paste into the README, failure
+# Writes $work/summary.md (also printed): a Markdown table for docs/testing.md, failure
 # examples and the slowest files. Exit status 1 if any file failed a check or has no result.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
