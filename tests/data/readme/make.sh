@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the README's before/after pictures of Edit and Brush from the example
+# Regenerates the before/after pictures of Edit and Brush (tests/data/readme/*.png) from the example
 # drawing: bash tests/data/readme/make.sh BUILD/vecsym
 set -euo pipefail
 V=$1
