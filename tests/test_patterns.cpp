@@ -1,0 +1,232 @@
+/// Periodic patterns (patterns.h; Liu, Collins & Tsin, PAMI 2004): tilings of an asymmetric motif
+/// for each of the 17 wallpaper groups and the 7 frieze groups, written as Inkscape's Tiled Clones
+/// writes them (the motif once in <defs>, one <use transform=…> per copy), run through the whole
+/// pipeline; the group find_patterns names must be the one the tiling was built with. Also the
+/// Inkscape examples that name their group (tesselation-P3, art-nouveau-P3, eastern-motive-P4G).
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <2geom/transforms.h>
+
+#include "support/scenes.h"
+#include "vecsym/document.h"
+#include "vecsym/patterns.h"
+
+using namespace vecsym;
+using vecsym::testing::Encoding;
+using vecsym::testing::GeneratedScene;
+
+namespace {
+
+/// Rotation by `deg` about c (lib2geom maps compose left to right: p * A * B applies A first).
+Affine rot(double deg, Point c = Point(0, 0)) { return Geom::Translate(-c) * Geom::Rotate(deg * kDegree) * Geom::Translate(c); }
+/// Reflection across the line through c with direction angle `deg`, then a slide `glide` along it.
+Affine mirror(double deg, Point c = Point(0, 0), double glide = 0) {
+  return Geom::Translate(-c) * Geom::Rotate(-deg * kDegree) * Geom::Scale(1, -1) * Geom::Translate(glide, 0) *
+         Geom::Rotate(deg * kDegree) * Geom::Translate(c);
+}
+
+/// A group by its lattice and one representative per coset of the translations (the orbit of the
+/// motif within one cell), in cell units.
+struct GroupSpec {
+  std::string name_;
+  Point a_, b_;             ///< lattice; b_ unused for friezes
+  std::vector<Affine> reps_;
+  bool frieze_ = false;
+};
+
+/// The representatives of ⟨r⟩·{I, m}: r^k and m followed by r^k.
+std::vector<Affine> cyclic(int n, Point c = Point(0, 0)) {
+  std::vector<Affine> out;
+  for (int k = 0; k < n; ++k) out.push_back(rot(360.0 * k / n, c));
+  return out;
+}
+std::vector<Affine> dihedral(int n, const Affine& m) {
+  std::vector<Affine> out = cyclic(n);
+  for (int k = 0; k < n; ++k) out.push_back(m * rot(360.0 * k / n));
+  return out;
+}
+
+std::vector<GroupSpec> wallpaper_groups() {
+  const Point x(1, 0), oblique(0.3, 0.85), rect(0, 0.8), centred(0.5, 0.75), square(0, 1);
+  const Point hex(0.5, std::sqrt(3.0) / 2);
+  const Affine id = Affine::identity();
+  const Affine vertical = mirror(90);  // axis x = 0
+  return {
+      {"p1", x, oblique, {id}},
+      {"p2", x, oblique, {id, rot(180)}},
+      {"pm", x, rect, {id, vertical}},
+      {"pg", x, rect, {id, mirror(90, Point(0, 0), 0.4)}},  // glide by half of b along x = 0
+      {"cm", x, centred, {id, vertical}},
+      {"pmm", x, rect, {id, vertical, mirror(0), rot(180)}},
+      // pmg: mirrors x = 0 (mod 1/2), 2-fold centres at (1/4, 0) off them, glides along y = 0.
+      {"pmg", x, rect, {id, vertical, rot(180, Point(0.25, 0)), vertical * rot(180, Point(0.25, 0))}},
+      // pgg: 2-fold centre at the origin, glide axes x = 1/4 and y = −1/4 (no mirrors).
+      {"pgg", x, rect, {id, rot(180), mirror(90, Point(0.25, 0), 0.4), mirror(90, Point(0.25, 0), 0.4) * rot(180)}},
+      {"cmm", x, centred, {id, vertical, mirror(0), rot(180)}},
+      {"p4", x, square, cyclic(4)},
+      {"p4m", x, square, dihedral(4, vertical)},
+      // p4g: 4-fold centres at the origin and (1/2, 1/2); mirrors x + y = 1/2 through the 2-fold
+      // centres only.
+      {"p4g", x, square, dihedral(4, mirror(135, Point(0.5, 0)))},
+      {"p3", x, hex, cyclic(3)},
+      // p3m1: every 3-fold centre (0, (a+b)/3, 2(a+b)/3) on a mirror: the axis through the origin at 30°.
+      {"p3m1", x, hex, dihedral(3, mirror(30))},
+      // p31m: the mirror along a (through the origin), the centres (a+b)/3, 2(a+b)/3 off every mirror.
+      {"p31m", x, hex, dihedral(3, mirror(0))},
+      {"p6", x, hex, cyclic(6)},
+      {"p6m", x, hex, dihedral(6, mirror(0))},
+  };
+}
+
+std::vector<GroupSpec> frieze_groups() {
+  const Point x(1, 0), none(0, 0);
+  const Affine id = Affine::identity();
+  const Affine vertical = mirror(90), horizontal = mirror(0);
+  return {
+      {"p1", x, none, {id}, true},
+      {"p11g", x, none, {id, mirror(0, Point(0, 0), 0.5)}, true},
+      {"p1m1", x, none, {id, vertical}, true},
+      {"p11m", x, none, {id, horizontal}, true},
+      {"p2", x, none, {id, rot(180)}, true},
+      {"p2mg", x, none, {id, vertical, rot(180, Point(0.25, 0)), vertical * rot(180, Point(0.25, 0))}, true},
+      {"p2mm", x, none, {id, vertical, horizontal, rot(180)}, true},
+  };
+}
+
+constexpr double kCell = 160.0;  ///< one lattice cell, px
+
+/// The tiling of `spec` with the "leaf" motif: cols × rows cells (rows = 1 for a frieze).
+std::string tiling_svg(const GroupSpec& spec, int cols, int rows) {
+  const testing::Motif leaf = testing::motif("leaf");
+  const std::size_t orbit = spec.reps_.size();
+  // Smaller motifs for larger orbits, so that copies in one cell stay apart.
+  const double size = orbit <= 2 ? 0.34 : orbit <= 4 ? 0.26 : orbit <= 6 ? 0.2 : orbit <= 8 ? 0.18 : 0.14;
+  // The motif in a general position of the cell (on no axis, at no centre), turned 20°.
+  const Point at = spec.frieze_ ? Point(0.3, 0.22) : orbit >= 6 ? Point(0.36, 0.12) : Point(0.3, 0.19);
+  const Affine base = Geom::Translate(-0.5, 0) * Geom::Scale(size) * Geom::Rotate(20 * kDegree) * Geom::Translate(at);
+  std::vector<Affine> placed;
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i)
+      for (const Affine& r : spec.reps_)
+        placed.push_back(base * r * Geom::Translate(double(i) * spec.a_ + double(j) * spec.b_) * Geom::Scale(kCell) *
+                         Geom::Translate(150, 200));
+  GeneratedScene g;
+  g.place(leaf, placed, Encoding::kUse, 0);
+  return g.svg();
+}
+
+struct Outcome {
+  std::string found_;
+  std::size_t translations_ = 0, copies_ = 0;
+  double detect_ms_ = 0, patterns_ms_ = 0;
+};
+
+Outcome classify(const std::string& svg, std::size_t copies) {
+  DetectOptions options;
+  options.unwarping_ = false;
+  options.threads_ = 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Detection d = testing::run_detect(svg, options);
+  const auto t1 = std::chrono::steady_clock::now();
+  const std::vector<Pattern> patterns = find_patterns(d.scene_, d.samples_, d.symmetries_, d.elements_);
+  const auto t2 = std::chrono::steady_clock::now();
+  Outcome o;
+  o.copies_ = copies;
+  for (const Symmetry& s : d.symmetries_) o.translations_ += s.type_ == SymmetryType::kTranslation;
+  // The pattern covering the most elements is the drawing's.
+  std::size_t best = 0;
+  for (const Pattern& p : patterns)
+    if (o.found_.empty() || p.elements_.size() > best) {
+      o.found_ = (p.kind_ == PatternKind::kFrieze ? "frieze " : "wallpaper ") + p.group_;
+      best = p.elements_.size();
+    }
+  if (o.found_.empty()) o.found_ = "(none)";
+  o.detect_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  o.patterns_ms_ = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  return o;
+}
+
+std::string row(const std::string& expected, const Outcome& o) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%-22s %-22s %-5s copies %3zu translations %3zu detect %7.0f ms patterns %5.0f ms\n",
+                expected.c_str(), o.found_.c_str(), o.found_ == expected ? "ok" : "WRONG", o.copies_,
+                o.translations_, o.detect_ms_, o.patterns_ms_);
+  return line;
+}
+
+/// VECSYM_PATTERN=name runs that group alone (to iterate on one).
+bool selected(const std::string& name) {
+  const char* only = std::getenv("VECSYM_PATTERN");
+  return !only || name == only;
+}
+
+}  // namespace
+
+TEST_CASE("patterns: the 17 wallpaper groups of a tiled leaf") {
+  std::string table = "expected               found                        \n";
+  int right = 0, total = 0;
+  for (const GroupSpec& spec : wallpaper_groups()) {
+    if (!selected(spec.name_)) continue;
+    const Outcome o = classify(tiling_svg(spec, 4, 4), 16 * spec.reps_.size());
+    const std::string expected = "wallpaper " + spec.name_;
+    table += row(expected, o);
+    ++total;
+    right += o.found_ == expected;
+    CHECK(o.found_ == expected);
+  }
+  WARN(table << right << " of " << total << " wallpaper groups named right");
+}
+
+TEST_CASE("patterns: the 7 frieze groups of a tiled leaf") {
+  std::string table = "expected               found                        \n";
+  int right = 0, total = 0;
+  for (const GroupSpec& spec : frieze_groups()) {
+    if (!selected(spec.name_)) continue;
+    const Outcome o = classify(tiling_svg(spec, 7, 1), 7 * spec.reps_.size());
+    const std::string expected = "frieze " + spec.name_;
+    table += row(expected, o);
+    ++total;
+    right += o.found_ == expected;
+    CHECK(o.found_ == expected);
+  }
+  WARN(table << right << " of " << total << " frieze groups named right");
+}
+
+TEST_CASE("patterns: Inkscape's tiled-clone examples") {
+  const std::string dir = "/usr/share/inkscape/examples/";
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"tesselation-P3.svg", "wallpaper p3"}, {"art-nouveau-P3.svg", "wallpaper p3"}, {"eastern-motive-P4G.svg", "wallpaper p4g"}};
+  std::string table;
+  for (const auto& [file, expected] : files) {
+    if (!selected(file)) continue;
+    std::ifstream in(dir + file);
+    if (!in) {
+      WARN("missing " << dir + file);
+      continue;
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    const Outcome o = classify(text.str(), 0);
+    table += file + ": " + row(expected, o);
+    CHECK(o.found_ == expected);
+  }
+  WARN(table);
+}
+
+TEST_CASE("patterns: no translations, no pattern; a lone pair of copies is no frieze") {
+  GeneratedScene g;
+  g.place(testing::motif("leaf"), {Geom::Scale(100) * Geom::Translate(200, 200), Geom::Scale(100) * Geom::Translate(400, 200)},
+          Encoding::kUse, 0);
+  DetectOptions options;
+  options.unwarping_ = false;
+  options.threads_ = 1;
+  const Detection d = testing::run_detect(g.svg(), options);
+  CHECK(find_patterns(d.scene_, d.samples_, d.symmetries_, d.elements_).empty());
+  CHECK(find_patterns(d.scene_, d.samples_, {}, d.elements_).empty());
+}
