@@ -154,7 +154,7 @@ Outcome classify(const std::string& svg, std::size_t copies) {
 
 std::string row(const std::string& expected, const Outcome& o) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-22s %-22s %-5s copies %3zu translations %3zu detect %7.0f ms patterns %5.0f ms\n",
+  std::snprintf(line, sizeof line, "%-15s %-15s %-5s copies %3zu transl %2zu detect %6.0f ms patterns %4.0f ms\n",
                 expected.c_str(), o.found_.c_str(), o.found_ == expected ? "ok" : "WRONG", o.copies_,
                 o.translations_, o.detect_ms_, o.patterns_ms_);
   return line;
@@ -219,7 +219,7 @@ TEST_CASE("patterns: Inkscape's tiled-clone examples") {
   WARN(table);
 }
 
-TEST_CASE("patterns: no translations, no pattern; a lone pair of copies is no frieze") {
+TEST_CASE("patterns: no translations, no pattern, and a lone pair of copies is no frieze") {
   GeneratedScene g;
   g.place(testing::motif("leaf"), {Geom::Scale(100) * Geom::Translate(200, 200), Geom::Scale(100) * Geom::Translate(400, 200)},
           Encoding::kUse, 0);
