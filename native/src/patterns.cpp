@@ -9,6 +9,8 @@
 #include <cmath>
 #include <numeric>
 #include <set>
+#include <cstdio>
+#include <cstdlib>
 
 #include "patterns_detail.h"
 #include "sample_index.h"
@@ -119,7 +121,9 @@ Lattice refined_lattice(Lattice lattice, const Samples& samples, const SampleInd
           const Point v = (double(i) * lattice.t1_ + double(j) * lattice.t2_) / double(k);
           Iso t;
           t.u = v;
-          if (!verifier.holds(verifier.refine(t))) continue;
+          const Iso fitted = verifier.refine(t);
+          // The fit must stay near v: a drift to another map is no evidence for v.
+          if (Geom::L2(fitted.u - v) > 2 * samples.spacing_ || !verifier.holds(fitted)) continue;
           if (!lattice.two_) {
             lattice.t1_ = canonical(lattice.t1_ / double(k));  // i and k are coprime here
           } else {
@@ -307,6 +311,9 @@ std::vector<Pattern> find_patterns(const Scene& scene, const Samples& samples, c
     if (!initial_lattice(vectors, options.min_lattice_angle_deg_, lattice)) continue;
     lattice = refined_lattice(lattice, samples, index, members, options);
     const Verifier verifier(samples, index, members, lattice, options);
+    if (std::getenv("VECSYM_PATTERN_DEBUG"))
+      std::fprintf(stderr, "lattice (%.1f, %.1f) (%.1f, %.1f) two %d members %zu\n", lattice.t1_.x(), lattice.t1_.y(),
+                   lattice.t2_.x(), lattice.t2_.y(), int(lattice.two_), members.size());
     if (!lattice.two_) {
       // A frieze needs min_periods_ periods along its translation.
       const Point d = lattice.t1_ / Geom::L2(lattice.t1_);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <map>
 #include <utility>
+#include <cstdio>
+#include <cstdlib>
 
 #include "patterns_detail.h"
 
@@ -338,6 +340,12 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap) const {
     Iso map = linear;
     map.u = sum / double(n);
     map = centred(refine(centred(map)));
+    if (std::getenv("VECSYM_PATTERN_DEBUG")) {
+      double tested = 0;
+      const double a = agreement(map, tol_, tested);
+      std::fprintf(stderr, "  L [%.2f %.2f; %.2f %.2f] votes %d u (%.1f, %.1f) agreement %.2f tested %.2f\n", linear.m00,
+                   linear.m01, linear.m10, linear.m11, -neg, map.u.x(), map.u.y(), a, tested);
+    }
     if (holds(map)) out.push_back(map);
   }
   return out;
