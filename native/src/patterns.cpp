@@ -210,6 +210,36 @@ std::vector<Iso> closure(std::vector<Iso> maps, const Verifier& verifier) {
   return group;
 }
 
+/// The closure of the verified maps, each of its elements verified as well: a map that holds
+/// by accident (curves of the art that happen to lie on other curves) generates products that do
+/// not, and is dropped, the least agreeing first, until the group holds as a whole (a group is
+/// closed; Liu et al. §3.3 read the group off the isometries that hold together).
+std::vector<Iso> consistent_closure(std::vector<Iso>& verified, const Verifier& verifier) {
+  for (;;) {
+    std::vector<Iso> group = closure(verified, verifier);
+    bool holds = true;
+    for (const Iso& g : group) {
+      if (g.same_linear(Iso{}, kLinearEps)) continue;
+      const bool known = std::any_of(verified.begin(), verified.end(), [&](const Iso& v) { return v.same_linear(g, kLinearEps); });
+      if (!known && !verifier.holds(verifier.centred(verifier.refine(g)))) holds = false;
+      if (std::getenv("VECSYM_PATTERN_DEBUG")) {
+        double tested = 0;
+        const double a = verifier.agreement(verifier.centred(verifier.refine(g)), verifier.tolerance(), tested);
+        std::fprintf(stderr, "  closure [%.2f %.2f; %.2f %.2f] known %d agreement %.2f tested %.2f\n", g.m00, g.m01, g.m10, g.m11, int(known), a, tested);
+      }
+    }
+    if (holds || verified.empty()) return group;
+    std::size_t weakest = 0;
+    double lowest = 2;
+    for (std::size_t i = 0; i < verified.size(); ++i) {
+      double tested = 0;
+      const double a = verifier.agreement(verified[i], verifier.tolerance(), tested);
+      if (a < lowest) lowest = a, weakest = i;
+    }
+    verified.erase(verified.begin() + long(weakest));
+  }
+}
+
 std::string frieze_name(const std::vector<Iso>& group, const std::vector<Iso>& verified, const Lattice& lattice) {
   const double along = std::atan2(lattice.t1_.y(), lattice.t1_.x());
   bool rotation = false, across = false, h_mirror = false, h_glide = false;
@@ -340,7 +370,7 @@ std::vector<Pattern> find_patterns(const Scene& scene, const Samples& samples, c
       for (const Iso& m : verifier.find(l, kMaxCandidates)) verified.push_back(m);
     }
     if (stopped) break;
-    const std::vector<Iso> group = closure(verified, verifier);
+    const std::vector<Iso> group = consistent_closure(verified, verifier);
     Pattern p;
     p.kind_ = lattice.two_ ? PatternKind::kWallpaper : PatternKind::kFrieze;
     p.group_ = lattice.two_ ? wallpaper_name(group, verified, lattice) : frieze_name(group, verified, lattice);

@@ -19,6 +19,8 @@ constexpr std::size_t kMaxTested = 900;
 constexpr std::size_t kRefs = 16;
 /// Least share of the tested subset whose images must fall inside the region.
 constexpr double kMinTested = 0.2;
+/// Largest test tolerance as a fraction of the shortest period.
+constexpr double kPeriodTolerance = 0.02;
 }  // namespace
 
 Iso Iso::after(const Iso& o) const {
@@ -185,7 +187,10 @@ Verifier::Verifier(const Samples& s, const SampleIndex& index, std::vector<std::
                    const Lattice& lattice, const PatternOptions& options)
     : s_(s), index_(index), members_(std::move(members)), lattice_(lattice), region_(s, members_, lattice),
       options_(options) {
-  tol_ = s.scale_.length(options.tolerance_);
+  // The tolerance is a fraction of scene size, and at most kPeriodTolerance of the period: in a
+  // tessellation whose tiles share their outlines (tesselation-P3), a loose tolerance lets a wrong
+  // map send most outlines onto other outlines.
+  tol_ = std::min(s.scale_.length(options.tolerance_), kPeriodTolerance * Geom::L2(lattice.t1_));
   Point sum(0, 0);
   double w = 0;
   for (std::uint32_t i : members_) sum += s.weight_[i] * s.point(i), w += s.weight_[i];
