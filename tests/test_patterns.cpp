@@ -5,9 +5,11 @@
 /// Inkscape examples that name their group (tesselation-P3, art-nouveau-P3, eastern-motive-P4G).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -123,30 +125,60 @@ std::string tiling_svg(const GroupSpec& spec, int cols, int rows) {
 
 struct Outcome {
   std::string found_;
+  double measure_ = 0;           ///< the lattice's cell area (wallpaper) or period (frieze)
+  std::size_t elements_ = 0;     ///< elements the pattern covers
+  std::size_t all_elements_ = 0; ///< elements the detection found (the whole drawing is the pattern)
+  bool translations_listed_ = false;  ///< every lattice translation reported is in symmetries_
   std::size_t translations_ = 0, copies_ = 0;
   double detect_ms_ = 0, patterns_ms_ = 0;
+  std::string stages_;  ///< per-stage times and where the time limit stopped detection
 };
 
-Outcome classify(const std::string& svg, std::size_t copies) {
+/// Keep only the translations along the shortest one (a detector that reports one direction).
+std::vector<Symmetry> one_direction(const std::vector<Symmetry>& symmetries) {
+  Point shortest(0, 0);
+  for (const Symmetry& s : symmetries)
+    if (s.type_ == SymmetryType::kTranslation && (shortest == Point(0, 0) || Geom::L2(s.vector_) < Geom::L2(shortest)))
+      shortest = s.vector_;
+  std::vector<Symmetry> out;
+  for (const Symmetry& s : symmetries)
+    if (s.type_ != SymmetryType::kTranslation || std::abs(Geom::cross(s.vector_, shortest)) < 1e-3 * Geom::L2sq(shortest))
+      out.push_back(s);
+  return out;
+}
+
+Outcome classify(const std::string& svg, std::size_t copies, bool only_one_direction = false) {
   DetectOptions options;
   options.unwarping_ = false;
   options.threads_ = 1;
+  // VECSYM_PATTERN_TIME_LIMIT=seconds overrides the detection's limit (0: none), to measure.
+  if (const char* limit = std::getenv("VECSYM_PATTERN_TIME_LIMIT")) options.time_limit_ = std::atof(limit);
   const auto t0 = std::chrono::steady_clock::now();
   const Detection d = testing::run_detect(svg, options);
   const auto t1 = std::chrono::steady_clock::now();
-  const std::vector<Pattern> patterns = find_patterns(d.scene_, d.samples_, d.symmetries_, d.elements_);
+  const std::vector<Symmetry> symmetries = only_one_direction ? one_direction(d.symmetries_) : d.symmetries_;
+  const std::vector<Pattern> patterns = find_patterns(d.scene_, d.samples_, symmetries, d.elements_);
   const auto t2 = std::chrono::steady_clock::now();
   Outcome o;
   o.copies_ = copies;
+  o.all_elements_ = d.elements_.elements_.size();
   for (const Symmetry& s : d.symmetries_) o.translations_ += s.type_ == SymmetryType::kTranslation;
   // The pattern covering the most elements is the drawing's.
   std::size_t best = 0;
   for (const Pattern& p : patterns)
     if (o.found_.empty() || p.elements_.size() > best) {
       o.found_ = (p.kind_ == PatternKind::kFrieze ? "frieze " : "wallpaper ") + p.group_;
-      best = p.elements_.size();
+      best = o.elements_ = p.elements_.size();
+      o.measure_ = p.vectors_.size() == 2 ? std::abs(Geom::cross(p.vectors_[0], p.vectors_[1])) : Geom::L2(p.vectors_[0]);
+      o.translations_listed_ = true;
+      for (std::size_t i = 0; i < symmetries.size(); ++i)
+        if (symmetries[i].type_ == SymmetryType::kTranslation &&
+            std::find(p.symmetries_.begin(), p.symmetries_.end(), i) == p.symmetries_.end())
+          o.translations_listed_ = false;
     }
   if (o.found_.empty()) o.found_ = "(none)";
+  for (const auto& [stage, ms] : d.timing_ms_) o.stages_ += " " + stage + " " + std::to_string(long(ms)) + " ms";
+  if (!d.stopped_at_.empty()) o.stages_ += "; stopped at " + d.stopped_at_;
   o.detect_ms_ = std::chrono::duration<double, std::milli>(t1 - t0).count();
   o.patterns_ms_ = std::chrono::duration<double, std::milli>(t2 - t1).count();
   return o;
@@ -178,7 +210,12 @@ TEST_CASE("patterns: the 17 wallpaper groups of a tiled leaf") {
     table += row(expected, o);
     ++total;
     right += o.found_ == expected;
+    INFO(spec.name_);
     CHECK(o.found_ == expected);
+    // The primitive cell, every copy, every translation the detector reported.
+    CHECK(o.measure_ == Approx(std::abs(Geom::cross(spec.a_, spec.b_)) * kCell * kCell).epsilon(0.01));
+    CHECK(o.elements_ == o.all_elements_);
+    CHECK(o.translations_listed_);
   }
   WARN(table << right << " of " << total << " wallpaper groups named right");
 }
@@ -193,9 +230,50 @@ TEST_CASE("patterns: the 7 frieze groups of a tiled leaf") {
     table += row(expected, o);
     ++total;
     right += o.found_ == expected;
+    INFO(spec.name_);
     CHECK(o.found_ == expected);
+    CHECK(o.measure_ == Approx(kCell).epsilon(0.01));
+    CHECK(o.elements_ == o.all_elements_);
+    CHECK(o.translations_listed_);
   }
   WARN(table << right << " of " << total << " frieze groups named right");
+}
+
+TEST_CASE("patterns: translations reported along one direction only still make the wallpaper lattice") {
+  std::string table;
+  for (const GroupSpec& spec : wallpaper_groups()) {
+    if (spec.name_ != "p1" && spec.name_ != "pmg" && spec.name_ != "cm" && spec.name_ != "p4g" && spec.name_ != "p31m") continue;
+    if (!selected(spec.name_)) continue;
+    const Outcome o = classify(tiling_svg(spec, 4, 4), 16 * spec.reps_.size(), true);
+    table += row("wallpaper " + spec.name_, o);
+    INFO(spec.name_);
+    CHECK(o.found_ == "wallpaper " + spec.name_);
+    CHECK(o.measure_ == Approx(std::abs(Geom::cross(spec.a_, spec.b_)) * kCell * kCell).epsilon(0.01));
+  }
+  WARN(table);
+}
+
+TEST_CASE("patterns: deterministic, and a passed deadline stops before the first candidate") {
+  const GroupSpec spec = wallpaper_groups()[11];  // p4g
+  REQUIRE(spec.name_ == "p4g");
+  DetectOptions options;
+  options.unwarping_ = false;
+  options.threads_ = 1;
+  const Detection d = testing::run_detect(tiling_svg(spec, 4, 4), options);
+  const std::vector<Pattern> a = find_patterns(d.scene_, d.samples_, d.symmetries_, d.elements_);
+  const std::vector<Pattern> b = find_patterns(d.scene_, d.samples_, d.symmetries_, d.elements_);
+  REQUIRE(a.size() == 1);
+  REQUIRE(b.size() == 1);
+  CHECK(a[0].group_ == b[0].group_);
+  CHECK(a[0].vectors_ == b[0].vectors_);
+  CHECK(a[0].origin_ == b[0].origin_);
+  CHECK(a[0].elements_ == b[0].elements_);
+  CHECK(a[0].symmetries_ == b[0].symmetries_);
+  CHECK(std::is_sorted(a[0].elements_.begin(), a[0].elements_.end()));
+  CHECK(std::is_sorted(a[0].symmetries_.begin(), a[0].symmetries_.end()));
+  PatternOptions expired;
+  expired.deadline_ = Deadline::after(1e-9);
+  CHECK(find_patterns(d.scene_, d.samples_, d.symmetries_, d.elements_, expired).empty());
 }
 
 TEST_CASE("patterns: Inkscape's tiled-clone examples") {
@@ -213,7 +291,7 @@ TEST_CASE("patterns: Inkscape's tiled-clone examples") {
     std::stringstream text;
     text << in.rdbuf();
     const Outcome o = classify(text.str(), 0);
-    table += file + ": " + row(expected, o);
+    table += file + ": " + row(expected, o) + "  stages:" + o.stages_ + "\n";
     CHECK(o.found_ == expected);
   }
   WARN(table);

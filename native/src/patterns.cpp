@@ -25,6 +25,8 @@ namespace {
 /// of p6m, has 12 linear parts).
 constexpr int kMaxCandidates = 3;
 constexpr std::size_t kMaxClosure = 24;
+/// Reported translations tested on the whole pattern, shortest first.
+constexpr std::size_t kMaxTranslations = 16;
 /// Relative tolerance of lattice tests (a lattice vector within 4% of |t1|).
 constexpr double kLatticeRel = 0.04;
 /// Same linear part: entries within this.
@@ -107,6 +109,31 @@ bool initial_lattice(std::vector<Point> vectors, double min_angle_deg, Lattice& 
   return true;
 }
 
+/// The group's translations that map the whole pattern onto itself, shortest first (at most
+/// kMaxTranslations tried): a lattice vector does (Liu et al. §3.1), the repeat of one part of
+/// a motif inside the cell (a flourish drawn twice) does not.
+std::vector<Point> whole_translations(const TranslationGroup& tg, const std::vector<Symmetry>& symmetries,
+                                      const Samples& samples, const SampleIndex& index,
+                                      const std::vector<std::uint32_t>& members, const PatternOptions& options) {
+  std::vector<Point> reported;
+  for (std::size_t i : tg.symmetries_) reported.push_back(canonical(symmetries[i].vector_));
+  std::sort(reported.begin(), reported.end(), [](Point a, Point b) {
+    const double la = Geom::L2sq(a), lb = Geom::L2sq(b);
+    if (la != lb) return la < lb;
+    return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
+  });
+  std::vector<Point> out;
+  for (std::size_t k = 0; k < reported.size() && k < kMaxTranslations && !options.deadline_.expired(); ++k) {
+    Lattice along;
+    along.t1_ = reported[k];
+    const Verifier verifier(samples, index, members, along, options);
+    Iso t;
+    t.u = reported[k];
+    if (verifier.holds(t)) out.push_back(reported[k]);
+  }
+  return out;
+}
+
 /// The detector may report multiples of the true periods: try the lattice vectors of index 2
 /// and 3 (t/2, t/3, (t1+t2)/2, …) and keep those that hold, reducing again.
 Lattice refined_lattice(Lattice lattice, const Samples& samples, const SampleIndex& index,
@@ -156,6 +183,41 @@ Lattice refined_lattice(Lattice lattice, const Samples& samples, const SampleInd
     if (!changed) break;
   }
   return lattice;
+}
+
+/// The detector may report the translations of one direction only (rows of a wallpaper pattern
+/// then look like friezes): vote for translations u across t1 as for any other map (L = I), and
+/// keep the shortest one that holds on the two-generator lattice it makes.
+bool second_generator(Lattice& lattice, const Samples& samples, const SampleIndex& index,
+                      const std::vector<std::uint32_t>& members, const PatternOptions& options) {
+  const Verifier row(samples, index, members, lattice, options);
+  const double period = Geom::L2(lattice.t1_);
+  const double sin_min = std::sin(options.min_lattice_angle_deg_ * kDegree);
+  std::vector<Point> across;
+  for (const Iso& m : row.find(Iso{}, 2 * kMaxCandidates, false)) {
+    const Point u = lattice.reduce(m.u);
+    if (Geom::L2(u) > 0.2 * period && std::abs(Geom::cross(lattice.t1_, u)) >= sin_min * period * Geom::L2(u))
+      across.push_back(u);
+  }
+  std::sort(across.begin(), across.end(), [](Point a, Point b) { return Geom::L2sq(a) < Geom::L2sq(b); });
+  for (const Point& u : across) {
+    if (options.deadline_.expired()) return false;
+    Lattice two = lattice;
+    two.t2_ = u;
+    two.two_ = true;
+    const Verifier verifier(samples, index, members, two, options);
+    Iso t;
+    t.u = u;
+    const Iso fitted = verifier.refine(t);
+    if (Geom::L2(fitted.u - u) > 2 * samples.spacing_ || !verifier.holds(fitted)) continue;
+    two.t2_ = fitted.u;
+    gauss_reduce(two.t1_, two.t2_);
+    two.t1_ = canonical(two.t1_);
+    if (Geom::cross(two.t1_, two.t2_) < 0) two.t2_ = -two.t2_;
+    lattice = two;
+    return true;
+  }
+  return false;
 }
 
 /// Direction angle (radians, in [0, π)) of the axis of a reflection's linear part.
@@ -335,11 +397,12 @@ std::vector<Pattern> find_patterns(const Scene& scene, const Samples& samples, c
     std::vector<std::uint32_t> members;
     for (std::uint32_t r : tg.runs_)
       for (std::size_t i = samples.runs_[r].begin_; i < samples.runs_[r].end_; ++i) members.push_back(std::uint32_t(i));
-    std::vector<Point> vectors;
-    for (std::size_t i : tg.symmetries_) vectors.push_back(symmetries[i].vector_);
+    const std::vector<Point> vectors = whole_translations(tg, symmetries, samples, index, members, options);
     Lattice lattice;
     if (!initial_lattice(vectors, options.min_lattice_angle_deg_, lattice)) continue;
     lattice = refined_lattice(lattice, samples, index, members, options);
+    if (!lattice.two_ && second_generator(lattice, samples, index, members, options))
+      lattice = refined_lattice(lattice, samples, index, members, options);
     const Verifier verifier(samples, index, members, lattice, options);
     if (std::getenv("VECSYM_PATTERN_DEBUG"))
       std::fprintf(stderr, "lattice (%.1f, %.1f) (%.1f, %.1f) two %d members %zu\n", lattice.t1_.x(), lattice.t1_.y(),

@@ -78,7 +78,8 @@ class Verifier {
 
   /// Candidate maps with linear part L (translation part by voting, Liu et al. §3.2's
   /// "matching" step done on curve samples), refined and verified, best first; at most `cap`.
-  std::vector<Iso> find(const Iso& linear, int cap) const;
+  /// With `verify` false, the refined candidates are returned untested (best vote first).
+  std::vector<Iso> find(const Iso& linear, int cap, bool verify = true) const;
   /// Share (by weight) of the tested samples that the map sends onto the art; `tested` is the
   /// share of the subset whose images fall inside the region.
   double agreement(const Iso& map, double tol, double& tested) const;

@@ -260,7 +260,7 @@ Iso Verifier::refine(Iso map) const {
   return map;
 }
 
-std::vector<Iso> Verifier::find(const Iso& linear, int cap) const {
+std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
   std::vector<Iso> out;
   if (refs_.size() < 3) return out;
   // Votes for u = q − L·p over pairs (reference p, sample q) of like curvature and normal line,
@@ -351,7 +351,7 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap) const {
       std::fprintf(stderr, "  L [%.2f %.2f; %.2f %.2f] votes %d u (%.1f, %.1f) agreement %.2f tested %.2f\n", linear.m00,
                    linear.m01, linear.m10, linear.m11, -neg, map.u.x(), map.u.y(), a, tested);
     }
-    if (holds(map)) out.push_back(map);
+    if (!verify || holds(map)) out.push_back(map);
   }
   return out;
 }
