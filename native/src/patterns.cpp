@@ -150,6 +150,11 @@ Lattice refined_lattice(Lattice lattice, const Samples& samples, const SampleInd
           t.u = v;
           const Iso fitted = verifier.refine(t);
           // The fit must stay near v: a drift to another map is no evidence for v.
+          if (std::getenv("VECSYM_PATTERN_DEBUG")) {
+            double tested = 0;
+            const double a = verifier.agreement(fitted, verifier.tolerance(), tested);
+            std::fprintf(stderr, "sub-period (%.1f, %.1f) fitted (%.1f, %.1f) agreement %.2f tested %.2f\n", v.x(), v.y(), fitted.u.x(), fitted.u.y(), a, tested);
+          }
           if (Geom::L2(fitted.u - v) > 2 * samples.spacing_ || !verifier.holds(fitted)) continue;
           if (!lattice.two_) {
             lattice.t1_ = canonical(lattice.t1_ / double(k));  // i and k are coprime here
@@ -400,6 +405,9 @@ std::vector<Pattern> find_patterns(const Scene& scene, const Samples& samples, c
     const std::vector<Point> vectors = whole_translations(tg, symmetries, samples, index, members, options);
     Lattice lattice;
     if (!initial_lattice(vectors, options.min_lattice_angle_deg_, lattice)) continue;
+    if (std::getenv("VECSYM_PATTERN_DEBUG"))
+      std::fprintf(stderr, "whole translations %zu of %zu; initial (%.1f, %.1f) (%.1f, %.1f)\n", vectors.size(), tg.symmetries_.size(),
+                   lattice.t1_.x(), lattice.t1_.y(), lattice.t2_.x(), lattice.t2_.y());
     lattice = refined_lattice(lattice, samples, index, members, options);
     if (!lattice.two_ && second_generator(lattice, samples, index, members, options))
       lattice = refined_lattice(lattice, samples, index, members, options);

@@ -83,7 +83,8 @@ class Verifier {
   /// Share (by weight) of the tested samples that the map sends onto the art; `tested` is the
   /// share of the subset whose images fall inside the region.
   double agreement(const Iso& map, double tol, double& tested) const;
-  /// Does the map hold (agreement ≥ min_agreement_ with enough samples tested)?
+  /// Does the map hold (agreement ≥ min_agreement_, and near that of the lattice translations,
+  /// with enough samples tested)?
   bool holds(const Iso& map) const;
   /// Refine the translation part by point-to-curve steps (the linear part stays).
   Iso refine(Iso map) const;
@@ -107,6 +108,7 @@ class Verifier {
   PatternOptions options_;
   Point centroid_;
   double tol_ = 0;
+  double threshold_ = 0.8;  ///< agreement a map needs
 };
 
 }  // namespace vecsym::patterns_detail

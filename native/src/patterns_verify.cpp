@@ -21,6 +21,9 @@ constexpr std::size_t kRefs = 16;
 constexpr double kMinTested = 0.2;
 /// Largest test tolerance as a fraction of the shortest period.
 constexpr double kPeriodTolerance = 0.02;
+/// A map holds when its agreement is within this of the lattice translations' (and at least
+/// PatternOptions::min_agreement_).
+constexpr double kBaselineMargin = 0.08;
 }  // namespace
 
 Iso Iso::after(const Iso& o) const {
@@ -204,6 +207,18 @@ Verifier::Verifier(const Samples& s, const SampleIndex& index, std::vector<std::
     if (!(s.flags_[i] & (kLineFlag | kCornerFlag)) && region_.inside(s.point(i))) eligible.push_back(i);
   const std::size_t rstep = std::max<std::size_t>(1, eligible.size() / kRefs);
   for (std::size_t k = rstep / 2; k < eligible.size() && refs_.size() < kRefs; k += rstep) refs_.push_back(eligible[k]);
+  // The lattice's own translations set the bar: on dense ornament a wrong map still lands most
+  // samples near some curve, while a true one does as well as the translations do (Liu et al.
+  // score symmetries against the translational one).
+  threshold_ = options.min_agreement_;
+  double baseline = 1;
+  for (const Point& t : lattice.two_ ? std::vector<Point>{lattice.t1_, lattice.t2_} : std::vector<Point>{lattice.t1_}) {
+    Iso map;
+    map.u = t;
+    double tested = 0;
+    baseline = std::min(baseline, agreement(map, tol_, tested));
+  }
+  threshold_ = std::max(options.min_agreement_, baseline - kBaselineMargin);
 }
 
 double Verifier::agreement(const Iso& map, double tol, double& tested) const {
@@ -224,7 +239,7 @@ double Verifier::agreement(const Iso& map, double tol, double& tested) const {
 bool Verifier::holds(const Iso& map) const {
   double tested = 0;
   const double a = agreement(map, tol_, tested);
-  return tested >= kMinTested && a >= options_.min_agreement_;
+  return tested >= kMinTested && a >= threshold_;
 }
 
 Iso Verifier::centred(Iso map) const {
