@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <2geom/transforms.h>
@@ -103,9 +104,9 @@ std::vector<GroupSpec> frieze_groups() {
 
 constexpr double kCell = 160.0;  ///< one lattice cell, px
 
-/// The tiling of `spec` with the "leaf" motif: cols × rows cells (rows = 1 for a frieze).
-std::string tiling_svg(const GroupSpec& spec, int cols, int rows) {
-  const testing::Motif leaf = testing::motif("leaf");
+/// The copies of the "leaf" motif tiling `spec` in cols × rows cells (rows = 1 for a frieze),
+/// the first cell's corner at `corner` (px).
+std::vector<Affine> tiling(const GroupSpec& spec, int cols, int rows, Point corner = Point(150, 200)) {
   const std::size_t orbit = spec.reps_.size();
   // Smaller motifs for larger orbits, so that copies in one cell stay apart.
   const double size = orbit <= 2 ? 0.34 : orbit <= 4 ? 0.26 : orbit <= 6 ? 0.2 : orbit <= 8 ? 0.18 : 0.14;
@@ -117,9 +118,13 @@ std::string tiling_svg(const GroupSpec& spec, int cols, int rows) {
     for (int i = 0; i < cols; ++i)
       for (const Affine& r : spec.reps_)
         placed.push_back(base * r * Geom::Translate(double(i) * spec.a_ + double(j) * spec.b_) * Geom::Scale(kCell) *
-                         Geom::Translate(150, 200));
+                         Geom::Translate(corner));
+  return placed;
+}
+
+std::string tiling_svg(const GroupSpec& spec, int cols, int rows) {
   GeneratedScene g;
-  g.place(leaf, placed, Encoding::kUse, 0);
+  g.place(testing::motif("leaf"), tiling(spec, cols, rows), Encoding::kUse, 0);
   return g.svg();
 }
 
@@ -251,6 +256,31 @@ TEST_CASE("patterns: translations reported along one direction only still make t
     CHECK(o.measure_ == Approx(std::abs(Geom::cross(spec.a_, spec.b_)) * kCell * kCell).epsilon(0.01));
   }
   WARN(table);
+}
+
+TEST_CASE("patterns: a wallpaper pattern and a frieze apart in one drawing are two patterns") {
+  const GroupSpec p4 = wallpaper_groups()[9], p2mm = frieze_groups()[6];
+  REQUIRE(p4.name_ == "p4");
+  REQUIRE(p2mm.name_ == "p2mm");
+  GeneratedScene g;
+  g.place(testing::motif("leaf"), tiling(p4, 4, 4, Point(150, 150)), Encoding::kUse, 0);
+  g.place(testing::motif("hook"), tiling(p2mm, 7, 1, Point(150, 1400)), Encoding::kUse, 1);
+  DetectOptions options;
+  options.unwarping_ = false;
+  options.threads_ = 1;
+  const Detection d = testing::run_detect(g.svg(), options);
+  const std::vector<Pattern> patterns = find_patterns(d.scene_, d.samples_, d.symmetries_, d.elements_);
+  std::vector<std::string> names;
+  for (const Pattern& p : patterns) names.push_back(p.group_);
+  std::sort(names.begin(), names.end());
+  CHECK(names == std::vector<std::string>{"p2mm", "p4"});
+  // Each covers its own elements only.
+  if (patterns.size() == 2) {
+    std::vector<std::size_t> both;
+    std::set_intersection(patterns[0].elements_.begin(), patterns[0].elements_.end(), patterns[1].elements_.begin(),
+                          patterns[1].elements_.end(), std::back_inserter(both));
+    CHECK(both.empty());
+  }
 }
 
 TEST_CASE("patterns: deterministic, and a passed deadline stops before the first candidate") {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <map>
 #include <set>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +28,8 @@ constexpr int kMaxCandidates = 3;
 constexpr std::size_t kMaxClosure = 24;
 /// Reported translations tested on the whole pattern, shortest first.
 constexpr std::size_t kMaxTranslations = 16;
+/// Parts of one translation group that lie apart, tried as patterns of their own.
+constexpr std::size_t kMaxParts = 8;
 /// Relative tolerance of lattice tests (a lattice vector within 4% of |t1|).
 constexpr double kLatticeRel = 0.04;
 /// Same linear part: entries within this.
@@ -81,6 +84,69 @@ std::vector<TranslationGroup> group_translations(const Samples& samples, const s
     g.runs_.insert(runs[a].begin(), runs[a].end());
   }
   return groups;
+}
+
+/// The group's runs split into parts that lie apart (two patterns that share a translation
+/// vector are reported as one translation): runs are linked through neighbouring grid cells of
+/// the shortest translation's length (consecutive copies along it fall in neighbouring cells;
+/// parts more than 2√2 periods apart stay apart), and each part keeps
+/// the group's translations; the largest kMaxParts parts, in order of their first run.
+std::vector<TranslationGroup> apart(const TranslationGroup& tg, const std::vector<Symmetry>& symmetries, const Samples& samples) {
+  double shortest = 0;
+  for (std::size_t i : tg.symmetries_) {
+    const double len = Geom::L2(symmetries[i].vector_);
+    if (shortest == 0 || len < shortest) shortest = len;
+  }
+  const double cell = std::max(shortest, 2 * samples.spacing_);
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (std::uint32_t r : tg.runs_)
+    for (std::size_t i = samples.runs_[r].begin_; i < samples.runs_[r].end_; ++i)
+      x0 = std::min(x0, samples.x_[i]), y0 = std::min(y0, samples.y_[i]), x1 = std::max(x1, samples.x_[i]), y1 = std::max(y1, samples.y_[i]);
+  const long nx = std::min(4096L, long((x1 - x0) / cell) + 1), ny = std::min(4096L, long((y1 - y0) / cell) + 1);
+  if (tg.runs_.empty() || nx * ny > 4'000'000) return {tg};
+  const double cx = double(nx) / std::max(x1 - x0 + 1e-9, cell), cy = double(ny) / std::max(y1 - y0 + 1e-9, cell);
+  // Union-find over cells: a run joins the cells its samples fall in; neighbouring occupied cells join.
+  std::vector<long> parent(std::size_t(nx * ny), -1);
+  auto root = [&](long a) {
+    while (parent[std::size_t(a)] != a) a = parent[std::size_t(a)] = parent[std::size_t(parent[std::size_t(a)])];
+    return a;
+  };
+  auto join = [&](long a, long b) { parent[std::size_t(root(b))] = root(a); };
+  auto cell_of = [&](std::size_t i) {
+    const long x = std::min(nx - 1, long((samples.x_[i] - x0) * cx)), y = std::min(ny - 1, long((samples.y_[i] - y0) * cy));
+    return y * nx + x;
+  };
+  for (std::uint32_t r : tg.runs_) {
+    const long first = cell_of(samples.runs_[r].begin_);
+    for (std::size_t i = samples.runs_[r].begin_; i < samples.runs_[r].end_; ++i) {
+      const long c = cell_of(i);
+      if (parent[std::size_t(c)] < 0) parent[std::size_t(c)] = c;
+      if (parent[std::size_t(first)] < 0) parent[std::size_t(first)] = first;
+      join(first, c);
+    }
+  }
+  for (long y = 0; y < ny; ++y)
+    for (long x = 0; x < nx; ++x) {
+      const long c = y * nx + x;
+      if (parent[std::size_t(c)] < 0) continue;
+      for (const auto& [dx, dy] : {std::pair<long, long>{1, 0}, {0, 1}, {1, 1}, {-1, 1}}) {
+        const long xx = x + dx, yy = y + dy;
+        if (xx < 0 || xx >= nx || yy >= ny || parent[std::size_t(yy * nx + xx)] < 0) continue;
+        join(c, yy * nx + xx);
+      }
+    }
+  std::map<long, TranslationGroup> parts;
+  for (std::uint32_t r : tg.runs_) parts[root(cell_of(samples.runs_[r].begin_))].runs_.insert(r);
+  std::vector<TranslationGroup> out;
+  for (auto& [key, part] : parts) {
+    part.symmetries_ = tg.symmetries_;
+    out.push_back(std::move(part));
+  }
+  // The largest parts (by runs; ties keep the order of the first run).
+  std::stable_sort(out.begin(), out.end(), [](const TranslationGroup& a, const TranslationGroup& b) { return a.runs_.size() > b.runs_.size(); });
+  if (out.size() > kMaxParts) out.resize(kMaxParts);
+  std::sort(out.begin(), out.end(), [](const TranslationGroup& a, const TranslationGroup& b) { return *a.runs_.begin() < *b.runs_.begin(); });
+  return out;
 }
 
 Point canonical(Point v) { return (v.x() < -1e-12 || (std::abs(v.x()) <= 1e-12 && v.y() < 0)) ? -v : v; }
@@ -397,7 +463,8 @@ std::vector<Pattern> find_patterns(const Scene& scene, const Samples& samples, c
   if (samples.size() == 0) return out;
   const SampleIndex index(samples);
   const double tol = samples.scale_.length(options.tolerance_);
-  for (const TranslationGroup& tg : group_translations(samples, symmetries)) {
+  for (const TranslationGroup& whole : group_translations(samples, symmetries))
+   for (const TranslationGroup& tg : apart(whole, symmetries, samples)) {
     if (options.deadline_.expired()) break;
     std::vector<std::uint32_t> members;
     for (std::uint32_t r : tg.runs_)
