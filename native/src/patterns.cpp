@@ -475,7 +475,7 @@ std::vector<Pattern> find_patterns(const Scene& scene, const Samples& samples, c
     if (std::getenv("VECSYM_PATTERN_DEBUG"))
       std::fprintf(stderr, "whole translations %zu of %zu; initial (%.1f, %.1f) (%.1f, %.1f)\n", vectors.size(), tg.symmetries_.size(),
                    lattice.t1_.x(), lattice.t1_.y(), lattice.t2_.x(), lattice.t2_.y());
-    lattice = refined_lattice(lattice, samples, index, members, options);
+    if (!std::getenv("VECSYM_PATTERN_NOREFINE")) lattice = refined_lattice(lattice, samples, index, members, options);
     if (!lattice.two_ && second_generator(lattice, samples, index, members, options))
       lattice = refined_lattice(lattice, samples, index, members, options);
     const Verifier verifier(samples, index, members, lattice, options);

@@ -16,11 +16,11 @@ namespace vecsym::patterns_detail {
 namespace {
 /// Samples tested per candidate map, and reference samples voting for its translation part.
 constexpr std::size_t kMaxTested = 900;
-constexpr std::size_t kRefs = 16;
+constexpr std::size_t kRefs = 48;
 /// Least share of the tested subset whose images must fall inside the region.
 constexpr double kMinTested = 0.2;
 /// Largest test tolerance as a fraction of the shortest period.
-constexpr double kPeriodTolerance = 0.02;
+constexpr double kPeriodTolerance = 0.005;
 /// A map holds when its agreement is within this of the lattice translations' (and at least
 /// PatternOptions::min_agreement_).
 constexpr double kBaselineMargin = 0.08;
@@ -286,7 +286,7 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
                       ? std::clamp(long(std::ceil(lattice_.area() / period / s_.spacing_)), 4L, 400L)
                       : 0L;
   const double across_bin = s_.spacing_ / period;  // frieze: coordinate across, in units of |t1|
-  std::map<std::pair<long, long>, std::uint32_t> votes;  // bin → references (bit set)
+  std::map<std::pair<long, long>, std::uint64_t> votes;  // bin → references (bit set)
   std::map<std::pair<long, long>, std::vector<std::pair<std::size_t, Point>>> members;
   constexpr double kCos = 0.94;  // ≈ 20°
   for (std::size_t r = 0; r < refs_.size(); ++r) {
@@ -305,7 +305,7 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
       } else {
         bin = {((long(std::floor(c.x() * double(b1))) % b1) + b1) % b1, long(std::floor(c.y() / across_bin))};
       }
-      votes[bin] |= 1u << r;
+      votes[bin] |= std::uint64_t(1) << r;
       members[bin].push_back({r, u});
     }
   }
@@ -317,13 +317,13 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
   };
   std::vector<std::pair<int, std::pair<long, long>>> scored;
   for (const auto& [bin, bits] : votes) {
-    std::uint32_t all = 0;
+    std::uint64_t all = 0;
     for (long dx = -1; dx <= 1; ++dx)
       for (long dy = -1; dy <= 1; ++dy) {
         auto it = votes.find(wrap({bin.first + dx, bin.second + dy}));
         if (it != votes.end()) all |= it->second;
       }
-    scored.push_back({-__builtin_popcount(all), bin});
+    scored.push_back({-__builtin_popcountll(all), bin});
   }
   std::sort(scored.begin(), scored.end());
   const int need = std::max(3, int(refs_.size()) / 2);
