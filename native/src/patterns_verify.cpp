@@ -17,7 +17,7 @@ namespace {
 /// Samples tested per candidate map, and reference samples voting for its translation part.
 constexpr std::size_t kMaxTested = 900;
 constexpr std::size_t kRefs = 48;
-/// Translation parts proposed by the vote per linear part, before the quick test ranks them.
+/// Translation parts proposed by the vote per linear part, each refined and tested.
 constexpr std::size_t kProposals = 32;
 /// Least share of the tested subset whose images must fall inside the region.
 constexpr double kMinTested = 0.2;
@@ -330,11 +330,10 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
   std::sort(scored.begin(), scored.end());
   const int need = std::max(3, int(refs_.size()) / 2);
   // Proposals: the best-voted bins apart from each other, each the mean of its neighbourhood's
-  // votes (one per reference). On dense ornament nearly every bin gets most votes, so the
-  // proposals are ranked again by a quick test at one sample spacing before the few best are
-  // refined and verified.
+  // votes (one per reference), refined, and ranked by agreement: on dense ornament nearly every
+  // bin gets most votes, so the vote only proposes and the art decides.
   std::vector<std::pair<long, long>> taken;
-  std::vector<std::pair<double, Iso>> proposals;  // (−quick agreement, map)
+  std::vector<std::pair<double, Iso>> proposals;  // (−agreement, map)
   for (const auto& [neg, bin] : scored) {
     if (-neg < need || proposals.size() >= kProposals) break;
     bool near = false;
@@ -363,20 +362,17 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
       }
     Iso map = linear;
     map.u = sum / double(n);
-    map = centred(map);
+    map = centred(refine(centred(map)));
     double tested = 0;
-    const double quick = agreement(map, s_.spacing_, tested);
-    proposals.push_back({tested >= kMinTested ? -quick : 0.0, map});
+    const double a = agreement(map, tol_, tested);
+    proposals.push_back({tested >= kMinTested ? -a : 0.0, map});
   }
   std::stable_sort(proposals.begin(), proposals.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (std::size_t k = 0; k < proposals.size() && k < std::size_t(3 * cap) && int(out.size()) < cap; ++k) {
-    const Iso map = centred(refine(proposals[k].second));
-    if (std::getenv("VECSYM_PATTERN_DEBUG")) {
-      double tested = 0;
-      const double a = agreement(map, tol_, tested);
-      std::fprintf(stderr, "  L [%.2f %.2f; %.2f %.2f] quick %.2f u (%.1f, %.1f) agreement %.2f tested %.2f\n", linear.m00,
-                   linear.m01, linear.m10, linear.m11, -proposals[k].first, map.u.x(), map.u.y(), a, tested);
-    }
+  for (std::size_t k = 0; k < proposals.size() && int(out.size()) < cap; ++k) {
+    const Iso& map = proposals[k].second;
+    if (std::getenv("VECSYM_PATTERN_DEBUG"))
+      std::fprintf(stderr, "  L [%.2f %.2f; %.2f %.2f] u (%.1f, %.1f) agreement %.2f\n", linear.m00, linear.m01,
+                   linear.m10, linear.m11, map.u.x(), map.u.y(), -proposals[k].first);
     if (!verify || holds(map)) out.push_back(map);
   }
   return out;
