@@ -463,8 +463,10 @@ std::vector<Pattern> find_patterns(const Scene& scene, const Samples& samples, c
   if (samples.size() == 0) return out;
   const SampleIndex index(samples);
   const double tol = samples.scale_.length(options.tolerance_);
+  std::vector<TranslationGroup> parts;
   for (const TranslationGroup& whole : group_translations(samples, symmetries))
-   for (const TranslationGroup& tg : apart(whole, symmetries, samples)) {
+    for (TranslationGroup& part : apart(whole, symmetries, samples)) parts.push_back(std::move(part));
+  for (const TranslationGroup& tg : parts) {
     if (options.deadline_.expired()) break;
     std::vector<std::uint32_t> members;
     for (std::uint32_t r : tg.runs_)

@@ -19,6 +19,8 @@ constexpr std::size_t kMaxTested = 900;
 constexpr std::size_t kRefs = 48;
 /// Translation parts proposed by the vote per linear part, each refined and tested.
 constexpr std::size_t kProposals = 32;
+/// Slack of the curvature-slope match, as a share of |κ| per sample spacing.
+constexpr double kSlopeSlack = 0.1;
 /// Least share of the tested subset whose images must fall inside the region.
 constexpr double kMinTested = 0.2;
 /// Largest test tolerance as a fraction of the shortest period.
@@ -293,11 +295,14 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
   constexpr double kCos = 0.94;  // ≈ 20°
   for (std::size_t r = 0; r < refs_.size(); ++r) {
     const std::uint32_t p = refs_[r];
-    const double kp = std::abs(s_.curvature_[p]);
+    const double kp = std::abs(s_.curvature_[p]), sp = std::abs(s_.curvature_slope_[p]);
     const Point np = linear.linear(s_.normal(p)), lp = linear.linear(s_.point(p));
     for (std::uint32_t q : members_) {
       if (s_.flags_[q] & kLineFlag) continue;
       if (std::abs(std::abs(s_.curvature_[q]) - kp) > 0.15 * kp) continue;
+      // |dκ/ds| is kept by every isometry and by reversing the curve (§4.3's scaling index
+      // uses it too); the slack covers a sample half a spacing off along the curve.
+      if (std::abs(std::abs(s_.curvature_slope_[q]) - sp) > 0.3 * sp + kSlopeSlack * kp / s_.spacing_) continue;
       if (std::abs(Geom::dot(np, s_.normal(q))) < kCos) continue;
       const Point u = lattice_.reduce(s_.point(q) - lp);
       const Point c = lattice_.coords(u);
