@@ -283,6 +283,45 @@ TEST_CASE("patterns: a wallpaper pattern and a frieze apart in one drawing are t
   }
 }
 
+TEST_CASE("patterns: reported rotations and reflections are listed when they are group isometries") {
+  const GroupSpec spec = wallpaper_groups()[11];  // p4g
+  REQUIRE(spec.name_ == "p4g");
+  DetectOptions options;
+  options.unwarping_ = false;
+  options.threads_ = 1;
+  const Detection d = testing::run_detect(tiling_svg(spec, 4, 4), options);
+  std::vector<Symmetry> symmetries = d.symmetries_;
+  const Symmetry* translation = nullptr;
+  for (const Symmetry& s : d.symmetries_)
+    if (s.type_ == SymmetryType::kTranslation) translation = &s;
+  REQUIRE(translation != nullptr);
+  // Cell units → px, as tiling() places the copies.
+  const Affine cell = Geom::Scale(kCell) * Geom::Translate(150, 200);
+  auto reported = [&](SymmetryType type, const Affine& in_cell) {
+    Symmetry s;
+    s.type_ = type;
+    s.transform_ = cell.inverse() * in_cell * cell;
+    s.patch_a_ = translation->patch_a_;
+    s.patch_b_ = translation->patch_b_;
+    symmetries.push_back(s);
+    return symmetries.size() - 1;
+  };
+  // p4g: 4-fold centres at lattice points, mirrors x + y = 1/2; glides (no mirrors) along y = 0
+  // and no 4-fold centre at (1/4, 0).
+  const std::size_t r90 = reported(SymmetryType::kRotation, rot(90));
+  const std::size_t diagonal = reported(SymmetryType::kReflection, mirror(135, Point(0.5, 0)));
+  const std::size_t off_centre = reported(SymmetryType::kRotation, rot(90, Point(0.25, 0)));
+  const std::size_t side = reported(SymmetryType::kReflection, mirror(0));
+  const std::vector<Pattern> patterns = find_patterns(d.scene_, d.samples_, symmetries, d.elements_);
+  REQUIRE(patterns.size() == 1);
+  const std::vector<std::size_t>& listed = patterns[0].symmetries_;
+  auto has = [&](std::size_t i) { return std::find(listed.begin(), listed.end(), i) != listed.end(); };
+  CHECK(has(r90));
+  CHECK(has(diagonal));
+  CHECK_FALSE(has(off_centre));
+  CHECK_FALSE(has(side));
+}
+
 TEST_CASE("patterns: deterministic, and a passed deadline stops before the first candidate") {
   const GroupSpec spec = wallpaper_groups()[11];  // p4g
   REQUIRE(spec.name_ == "p4g");
