@@ -192,7 +192,7 @@ std::vector<Point> whole_translations(const TranslationGroup& tg, const std::vec
   for (std::size_t k = 0; k < reported.size() && k < kMaxTranslations && !options.deadline_.expired(); ++k) {
     Lattice along;
     along.t1_ = reported[k];
-    const Verifier verifier(samples, index, members, along, options);
+    const Verifier verifier(samples, index, members, along, options, kLatticeShare);
     Iso t;
     t.u = reported[k];
     if (verifier.holds(t)) out.push_back(reported[k]);
@@ -205,7 +205,7 @@ std::vector<Point> whole_translations(const TranslationGroup& tg, const std::vec
 Lattice refined_lattice(Lattice lattice, const Samples& samples, const SampleIndex& index,
                         const std::vector<std::uint32_t>& members, const PatternOptions& options) {
   for (int round = 0; round < 4 && !options.deadline_.expired(); ++round) {
-    const Verifier verifier(samples, index, members, lattice, options);
+    const Verifier verifier(samples, index, members, lattice, options, kLatticeShare);
     bool changed = false;
     for (int k : {2, 3}) {
       for (int i = 0; i < k && !changed; ++i)
@@ -261,7 +261,7 @@ Lattice refined_lattice(Lattice lattice, const Samples& samples, const SampleInd
 /// keep the shortest one that holds on the two-generator lattice it makes.
 bool second_generator(Lattice& lattice, const Samples& samples, const SampleIndex& index,
                       const std::vector<std::uint32_t>& members, const PatternOptions& options) {
-  const Verifier row(samples, index, members, lattice, options);
+  const Verifier row(samples, index, members, lattice, options, kLatticeShare);
   const double period = Geom::L2(lattice.t1_);
   const double sin_min = std::sin(options.min_lattice_angle_deg_ * kDegree);
   std::vector<Point> across;
@@ -276,7 +276,7 @@ bool second_generator(Lattice& lattice, const Samples& samples, const SampleInde
     Lattice two = lattice;
     two.t2_ = u;
     two.two_ = true;
-    const Verifier verifier(samples, index, members, two, options);
+    const Verifier verifier(samples, index, members, two, options, kLatticeShare);
     Iso t;
     t.u = u;
     const Iso fitted = verifier.refine(t);
@@ -480,7 +480,7 @@ std::vector<Pattern> find_patterns(const Scene& scene, const Samples& samples, c
     if (!std::getenv("VECSYM_PATTERN_NOREFINE")) lattice = refined_lattice(lattice, samples, index, members, options);
     if (!lattice.two_ && second_generator(lattice, samples, index, members, options))
       lattice = refined_lattice(lattice, samples, index, members, options);
-    const Verifier verifier(samples, index, members, lattice, options);
+    const Verifier verifier(samples, index, members, lattice, options, kIsometryShare);
     if (std::getenv("VECSYM_PATTERN_DEBUG"))
       std::fprintf(stderr, "lattice (%.1f, %.1f) (%.1f, %.1f) two %d members %zu\n", lattice.t1_.x(), lattice.t1_.y(),
                    lattice.t2_.x(), lattice.t2_.y(), int(lattice.two_), members.size());

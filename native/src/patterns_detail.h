@@ -70,11 +70,24 @@ class Region {
   double lo_ = 0, hi_ = 0;
 };
 
+/// Test tolerances as shares of the shortest period. Tiled clones repeat exactly, so translations
+/// are held to half a percent: a near-repeat (a motif nearly symmetric in itself makes the
+/// pattern nearly repeat at half a period, eastern-motive-P4G) is no lattice vector. Rotations and
+/// reflections get 3%: Inkscape's P4G and P4M place the rotated copies by the tile's width and
+/// height, a pixel or two off the exact isometry when the tile is not square. In a tessellation
+/// whose tiles share their outlines (tesselation-P3), the documented tolerance of 0.5% of scene
+/// size alone (12 px against a 140 px period) lets a wrong mirror send most outlines onto others.
+constexpr double kLatticeShare = 0.005;
+constexpr double kIsometryShare = 0.03;
+
 /// The art of one pattern and the tests on it.
 class Verifier {
  public:
+  /// Tests at PatternOptions::tolerance_, and at most `period_share` of the shortest period:
+  /// kLatticeShare for the lattice's own translations (the detector verifies translations far
+  /// tighter, §4.3), kIsometryShare for the rest of the group.
   Verifier(const Samples& samples, const SampleIndex& index, std::vector<std::uint32_t> members,
-           const Lattice& lattice, const PatternOptions& options);
+           const Lattice& lattice, const PatternOptions& options, double period_share);
 
   /// Candidate maps with linear part L (translation part by voting, Liu et al. §3.2's
   /// "matching" step done on curve samples), refined and verified, best first; at most `cap`.

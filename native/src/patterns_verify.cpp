@@ -23,8 +23,6 @@ constexpr std::size_t kProposals = 32;
 constexpr double kSlopeSlack = 0.1;
 /// Least share of the tested subset whose images must fall inside the region.
 constexpr double kMinTested = 0.2;
-/// Largest test tolerance as a fraction of the shortest period.
-constexpr double kPeriodTolerance = 0.005;
 /// A map holds when its agreement is within this of the lattice translations' (and at least
 /// PatternOptions::min_agreement_).
 constexpr double kBaselineMargin = 0.08;
@@ -191,13 +189,10 @@ bool Region::inside(Point p) const {
 }
 
 Verifier::Verifier(const Samples& s, const SampleIndex& index, std::vector<std::uint32_t> members,
-                   const Lattice& lattice, const PatternOptions& options)
+                   const Lattice& lattice, const PatternOptions& options, double period_share)
     : s_(s), index_(index), members_(std::move(members)), lattice_(lattice), region_(s, members_, lattice),
       options_(options) {
-  // The tolerance is a fraction of scene size, and at most kPeriodTolerance of the period: in a
-  // tessellation whose tiles share their outlines (tesselation-P3), a loose tolerance lets a wrong
-  // map send most outlines onto other outlines.
-  tol_ = std::min(s.scale_.length(options.tolerance_), kPeriodTolerance * Geom::L2(lattice.t1_));
+  tol_ = std::min(s.scale_.length(options.tolerance_), period_share * Geom::L2(lattice.t1_));
   Point sum(0, 0);
   double w = 0;
   for (std::uint32_t i : members_) sum += s.weight_[i] * s.point(i), w += s.weight_[i];
@@ -375,9 +370,15 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
   std::stable_sort(proposals.begin(), proposals.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (std::size_t k = 0; k < proposals.size() && int(out.size()) < cap; ++k) {
     const Iso& map = proposals[k].second;
-    if (std::getenv("VECSYM_PATTERN_DEBUG"))
-      std::fprintf(stderr, "  L [%.2f %.2f; %.2f %.2f] u (%.1f, %.1f) agreement %.2f\n", linear.m00, linear.m01,
-                   linear.m10, linear.m11, map.u.x(), map.u.y(), -proposals[k].first);
+    if (std::getenv("VECSYM_PATTERN_DEBUG")) {
+      std::fprintf(stderr, "  L [%.2f %.2f; %.2f %.2f] u (%.1f, %.1f) agreement %.2f tol %.2f;", linear.m00, linear.m01,
+                   linear.m10, linear.m11, map.u.x(), map.u.y(), -proposals[k].first, tol_);
+      for (double f : {2.0, 4.0, 8.0, 16.0}) {
+        double tested = 0;
+        std::fprintf(stderr, " x%g %.2f", f, agreement(map, f * tol_, tested));
+      }
+      std::fprintf(stderr, "\n");
+    }
     if (!verify || holds(map)) out.push_back(map);
   }
   return out;
