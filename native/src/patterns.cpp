@@ -7,11 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <map>
+#include <numeric>
 #include <set>
-#include <cstdio>
-#include <cstdlib>
 
 #include "patterns_detail.h"
 #include "sample_index.h"
@@ -216,11 +214,6 @@ Lattice refined_lattice(Lattice lattice, const Samples& samples, const SampleInd
           t.u = v;
           const Iso fitted = verifier.refine(t);
           // The fit must stay near v: a drift to another map is no evidence for v.
-          if (std::getenv("VECSYM_PATTERN_DEBUG")) {
-            double tested = 0;
-            const double a = verifier.agreement(fitted, verifier.tolerance(), tested);
-            std::fprintf(stderr, "sub-period (%.1f, %.1f) fitted (%.1f, %.1f) agreement %.2f tested %.2f\n", v.x(), v.y(), fitted.u.x(), fitted.u.y(), a, tested);
-          }
           if (Geom::L2(fitted.u - v) > 2 * samples.spacing_ || !verifier.holds(fitted)) continue;
           if (!lattice.two_) {
             lattice.t1_ = canonical(lattice.t1_ / double(k));  // i and k are coprime here
@@ -355,11 +348,6 @@ std::vector<Iso> consistent_closure(std::vector<Iso>& verified, const Verifier& 
       if (g.same_linear(Iso{}, kLinearEps)) continue;
       const bool known = std::any_of(verified.begin(), verified.end(), [&](const Iso& v) { return v.same_linear(g, kLinearEps); });
       if (!known && !verifier.holds(verifier.centred(verifier.refine(g)))) holds = false;
-      if (std::getenv("VECSYM_PATTERN_DEBUG")) {
-        double tested = 0;
-        const double a = verifier.agreement(verifier.centred(verifier.refine(g)), verifier.tolerance(), tested);
-        std::fprintf(stderr, "  closure [%.2f %.2f; %.2f %.2f] known %d agreement %.2f tested %.2f\n", g.m00, g.m01, g.m10, g.m11, int(known), a, tested);
-      }
     }
     if (holds || verified.empty()) return group;
     std::size_t weakest = 0;
@@ -474,16 +462,10 @@ std::vector<Pattern> find_patterns(const Scene& scene, const Samples& samples, c
     const std::vector<Point> vectors = whole_translations(tg, symmetries, samples, index, members, options);
     Lattice lattice;
     if (!initial_lattice(vectors, options.min_lattice_angle_deg_, lattice)) continue;
-    if (std::getenv("VECSYM_PATTERN_DEBUG"))
-      std::fprintf(stderr, "whole translations %zu of %zu; initial (%.1f, %.1f) (%.1f, %.1f)\n", vectors.size(), tg.symmetries_.size(),
-                   lattice.t1_.x(), lattice.t1_.y(), lattice.t2_.x(), lattice.t2_.y());
-    if (!std::getenv("VECSYM_PATTERN_NOREFINE")) lattice = refined_lattice(lattice, samples, index, members, options);
+    lattice = refined_lattice(lattice, samples, index, members, options);
     if (!lattice.two_ && second_generator(lattice, samples, index, members, options))
       lattice = refined_lattice(lattice, samples, index, members, options);
     const Verifier verifier(samples, index, members, lattice, options, kIsometryShare);
-    if (std::getenv("VECSYM_PATTERN_DEBUG"))
-      std::fprintf(stderr, "lattice (%.1f, %.1f) (%.1f, %.1f) two %d members %zu\n", lattice.t1_.x(), lattice.t1_.y(),
-                   lattice.t2_.x(), lattice.t2_.y(), int(lattice.two_), members.size());
     if (!lattice.two_) {
       // A frieze needs min_periods_ periods along its translation.
       const Point d = lattice.t1_ / Geom::L2(lattice.t1_);

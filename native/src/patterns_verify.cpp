@@ -6,8 +6,6 @@
 #include <cmath>
 #include <map>
 #include <utility>
-#include <cstdio>
-#include <cstdlib>
 
 #include "patterns_detail.h"
 
@@ -370,15 +368,6 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
   std::stable_sort(proposals.begin(), proposals.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (std::size_t k = 0; k < proposals.size() && int(out.size()) < cap; ++k) {
     const Iso& map = proposals[k].second;
-    if (std::getenv("VECSYM_PATTERN_DEBUG")) {
-      std::fprintf(stderr, "  L [%.2f %.2f; %.2f %.2f] u (%.1f, %.1f) agreement %.2f tol %.2f;", linear.m00, linear.m01,
-                   linear.m10, linear.m11, map.u.x(), map.u.y(), -proposals[k].first, tol_);
-      for (double f : {2.0, 4.0, 8.0, 16.0}) {
-        double tested = 0;
-        std::fprintf(stderr, " x%g %.2f", f, agreement(map, f * tol_, tested));
-      }
-      std::fprintf(stderr, "\n");
-    }
     if (!verify || holds(map)) out.push_back(map);
   }
   return out;
