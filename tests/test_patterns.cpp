@@ -106,13 +106,15 @@ constexpr double kCell = 160.0;  ///< one lattice cell, px
 
 /// The copies of the "leaf" motif tiling `spec` in cols × rows cells (rows = 1 for a frieze),
 /// the first cell's corner at `corner` (px).
-std::vector<Affine> tiling(const GroupSpec& spec, int cols, int rows, Point corner = Point(150, 200)) {
+std::vector<Affine> tiling(const GroupSpec& spec, int cols, int rows, Point corner = Point(150, 200),
+                           const std::string& motif = "leaf") {
   const std::size_t orbit = spec.reps_.size();
   // Smaller motifs for larger orbits, so that copies in one cell stay apart.
   const double size = orbit <= 2 ? 0.34 : orbit <= 4 ? 0.26 : orbit <= 6 ? 0.2 : orbit <= 8 ? 0.18 : 0.14;
   // The motif in a general position of the cell (on no axis, at no centre), turned 20°.
   const Point at = spec.frieze_ ? Point(0.3, 0.22) : orbit >= 6 ? Point(0.36, 0.12) : Point(0.3, 0.19);
-  const Affine base = Geom::Translate(-0.5, 0) * Geom::Scale(size) * Geom::Rotate(20 * kDegree) * Geom::Translate(at);
+  const Point centre = motif == "leaf" ? Point(0.5, 0) : Point(0, 0);  // the leaf spans x in [0, 1]
+  const Affine base = Geom::Translate(-centre) * Geom::Scale(size) * Geom::Rotate(20 * kDegree) * Geom::Translate(at);
   std::vector<Affine> placed;
   for (int j = 0; j < rows; ++j)
     for (int i = 0; i < cols; ++i)
@@ -122,9 +124,9 @@ std::vector<Affine> tiling(const GroupSpec& spec, int cols, int rows, Point corn
   return placed;
 }
 
-std::string tiling_svg(const GroupSpec& spec, int cols, int rows) {
+std::string tiling_svg(const GroupSpec& spec, int cols, int rows, const std::string& motif = "leaf") {
   GeneratedScene g;
-  g.place(testing::motif("leaf"), tiling(spec, cols, rows), Encoding::kUse, 0);
+  g.place(testing::motif(motif), tiling(spec, cols, rows, Point(150, 200), motif), Encoding::kUse, 0);
   return g.svg();
 }
 
@@ -223,6 +225,23 @@ TEST_CASE("patterns: the 17 wallpaper groups of a tiled leaf") {
     CHECK(o.measure_ == Approx(std::abs(Geom::cross(spec.a_, spec.b_)) * kCell * kCell).epsilon(0.01));
     CHECK(o.elements_ == o.all_elements_);
     CHECK(o.translations_listed_);
+  }
+  WARN(table << right << " of " << total << " wallpaper groups named right");
+}
+
+TEST_CASE("patterns: the 17 wallpaper groups of a tiled hook") {
+  std::string table = "expected               found                        \n";
+  int right = 0, total = 0;
+  for (const GroupSpec& spec : wallpaper_groups()) {
+    if (!selected(spec.name_)) continue;
+    const Outcome o = classify(tiling_svg(spec, 4, 4, "hook"), 16 * spec.reps_.size());
+    const std::string expected = "wallpaper " + spec.name_;
+    table += row(expected, o);
+    ++total;
+    right += o.found_ == expected;
+    INFO(spec.name_);
+    CHECK(o.found_ == expected);
+    CHECK(o.measure_ == Approx(std::abs(Geom::cross(spec.a_, spec.b_)) * kCell * kCell).epsilon(0.01));
   }
   WARN(table << right << " of " << total << " wallpaper groups named right");
 }

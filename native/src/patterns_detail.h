@@ -73,8 +73,9 @@ class Region {
 /// Test tolerances as shares of the shortest period. Tiled clones repeat exactly, so translations
 /// are held to half a percent: a near-repeat (a motif nearly symmetric in itself makes the
 /// pattern nearly repeat at half a period, eastern-motive-P4G) is no lattice vector. Rotations and
-/// reflections get 3%: Inkscape's P4G and P4M place the rotated copies by the tile's width and
-/// height, a pixel or two off the exact isometry when the tile is not square. In a tessellation
+/// reflections get 3%: on eastern-motive-P4G the half-turns and glides hold exactly but the
+/// quarter-turns only within 2–5 px of a 130 px period (its clones are offset by 92.2 and 91.2,
+/// apparently the tile's width and height). In a tessellation
 /// whose tiles share their outlines (tesselation-P3), the documented tolerance of 0.5% of scene
 /// size alone (12 px against a 140 px period) lets a wrong mirror send most outlines onto others.
 constexpr double kLatticeShare = 0.005;
