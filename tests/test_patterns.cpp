@@ -107,7 +107,7 @@ constexpr double kCell = 160.0;  ///< one lattice cell, px
 /// The copies of the "leaf" motif tiling `spec` in cols × rows cells (rows = 1 for a frieze),
 /// the first cell's corner at `corner` (px).
 std::vector<Affine> tiling(const GroupSpec& spec, int cols, int rows, Point corner = Point(150, 200),
-                           const std::string& motif = "leaf") {
+                           const std::string& motif = "leaf", double turn_deg = 0) {
   const std::size_t orbit = spec.reps_.size();
   // Smaller motifs for larger orbits, so that copies in one cell stay apart.
   const double size = orbit <= 2 ? 0.34 : orbit <= 4 ? 0.26 : orbit <= 6 ? 0.2 : orbit <= 8 ? 0.18 : 0.14;
@@ -120,7 +120,7 @@ std::vector<Affine> tiling(const GroupSpec& spec, int cols, int rows, Point corn
     for (int i = 0; i < cols; ++i)
       for (const Affine& r : spec.reps_)
         placed.push_back(base * r * Geom::Translate(double(i) * spec.a_ + double(j) * spec.b_) * Geom::Scale(kCell) *
-                         Geom::Translate(corner));
+                         Geom::Rotate(turn_deg * kDegree) * Geom::Translate(corner));
   return placed;
 }
 
@@ -244,6 +244,27 @@ TEST_CASE("patterns: the 17 wallpaper groups of a tiled hook") {
     CHECK(o.measure_ == Approx(std::abs(Geom::cross(spec.a_, spec.b_)) * kCell * kCell).epsilon(0.01));
   }
   WARN(table << right << " of " << total << " wallpaper groups named right");
+}
+
+TEST_CASE("patterns: tilings turned by 30 degrees name the same groups") {
+  std::string table;
+  std::vector<GroupSpec> specs;
+  for (const GroupSpec& g : wallpaper_groups())
+    if (g.name_ == "pmg" || g.name_ == "cmm" || g.name_ == "p4g" || g.name_ == "p31m") specs.push_back(g);
+  for (const GroupSpec& g : frieze_groups())
+    if (g.name_ == "p11g" || g.name_ == "p2mg") specs.push_back(g);
+  for (const GroupSpec& spec : specs) {
+    if (!selected(spec.name_)) continue;
+    GeneratedScene g;
+    const int cols = spec.frieze_ ? 7 : 4, rows = spec.frieze_ ? 1 : 4;
+    g.place(testing::motif("leaf"), tiling(spec, cols, rows, Point(500, 150), "leaf", 30), Encoding::kUse, 0);
+    const Outcome o = classify(g.svg(), std::size_t(cols * rows) * spec.reps_.size());
+    const std::string expected = (spec.frieze_ ? "frieze " : "wallpaper ") + spec.name_;
+    table += row(expected, o);
+    INFO(spec.name_);
+    CHECK(o.found_ == expected);
+  }
+  WARN(table);
 }
 
 TEST_CASE("patterns: the 7 frieze groups of a tiled leaf") {
