@@ -1,5 +1,5 @@
 // Verified translations ─► lattices ─► frieze and wallpaper groups (patterns.h). The lattice
-// tells which isometries are possible (Liu, Collins & Tsin, PAMI 2004, Table 1 and §3.3); each is
+// tells which isometries are possible (Liu, Collins & Tsin, PAMI 2004); each is
 // verified on the art (patterns_verify.cpp) and the isometries that hold name the group by the
 // standard decision tree (rotation order, mirrors, glides that are not mirrors, whether the
 // lattice is centred with respect to the axes).
@@ -174,7 +174,7 @@ bool initial_lattice(std::vector<Point> vectors, double min_angle_deg, Lattice& 
 }
 
 /// The group's translations that map the whole pattern onto itself, shortest first (at most
-/// kMaxTranslations tried): a lattice vector does (Liu et al. §3.1), the repeat of one part of
+/// kMaxTranslations tried): a lattice vector does, the repeat of one part of
 /// a motif inside the cell (a flourish drawn twice) does not.
 std::vector<Point> whole_translations(const TranslationGroup& tg, const std::vector<Symmetry>& symmetries,
                                       const Samples& samples, const SampleIndex& index,
@@ -317,7 +317,7 @@ bool parallel(double a, double b, double period, double tol) {
 }
 
 /// All products of the verified maps, one per linear part (the point group with its
-/// translation parts modulo the lattice, Liu et al. §2).
+/// translation parts modulo the lattice).
 std::vector<Iso> closure(std::vector<Iso> maps, const Verifier& verifier) {
   std::vector<Iso> group{Iso{}};
   auto add = [&](const Iso& m) {
@@ -339,7 +339,7 @@ std::vector<Iso> closure(std::vector<Iso> maps, const Verifier& verifier) {
 /// The closure of the verified maps, each of its elements verified as well: a map that holds
 /// by accident (curves of the art that happen to lie on other curves) generates products that do
 /// not, and is dropped, the least agreeing first, until the group holds as a whole (a group is
-/// closed; Liu et al. §3.3 read the group off the isometries that hold together).
+/// closed, and Liu et al. name it by the set of isometries that hold together).
 std::vector<Iso> consistent_closure(std::vector<Iso>& verified, const Verifier& verifier) {
   for (;;) {
     std::vector<Iso> group = closure(verified, verifier);

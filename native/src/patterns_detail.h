@@ -1,7 +1,7 @@
 #pragma once
 /// Private to patterns.cpp and patterns_verify.cpp: the lattice of a periodic pattern, the region
 /// its tiles cover, and the verification of candidate isometries on the art (Liu, Collins & Tsin,
-/// PAMI 2004, §3: the lattice proposes, the art decides).
+/// PAMI 2004: the lattice proposes the candidates, the art decides).
 #include <cstdint>
 #include <vector>
 
@@ -86,13 +86,13 @@ class Verifier {
  public:
   /// Tests at PatternOptions::tolerance_, and at most `period_share` of the shortest period:
   /// kLatticeShare for the lattice's own translations (the detector verifies translations far
-  /// tighter, §4.3), kIsometryShare for the rest of the group.
+  /// tighter, paper §4.3), kIsometryShare for the rest of the group.
   Verifier(const Samples& samples, const SampleIndex& index, std::vector<std::uint32_t> members,
            const Lattice& lattice, const PatternOptions& options, double period_share);
 
-  /// Candidate maps with linear part L (translation part by voting, Liu et al. §3.2's
-  /// "matching" step done on curve samples), refined and verified, best first; at most `cap`.
-  /// With `verify` false, the refined candidates are returned untested (best vote first).
+  /// Candidate maps with linear part L (translation part by voting on corresponding curve
+  /// samples), refined and verified, best agreement first; at most `cap`. With `verify` false,
+  /// the refined candidates are returned whether they hold or not.
   std::vector<Iso> find(const Iso& linear, int cap, bool verify = true) const;
   /// Share (by weight) of the tested samples that the map sends onto the art; `tested` is the
   /// share of the subset whose images fall inside the region.

@@ -197,7 +197,7 @@ Verifier::Verifier(const Samples& s, const SampleIndex& index, std::vector<std::
   centroid_ = w > 0 ? sum / w : Point(0, 0);
   const std::size_t step = std::max<std::size_t>(1, members_.size() / kMaxTested);
   for (std::size_t k = 0; k < members_.size(); k += step) subset_.push_back(members_[k]);
-  // References: inside the region, curved (a line gives no unique correspondence, §4.2), not at
+  // References: inside the region, curved (a line gives no unique correspondence, paper §4.2), not at
   // corners; evenly spread over the eligible ones.
   std::vector<std::uint32_t> eligible;
   for (std::uint32_t i : members_)
@@ -205,8 +205,7 @@ Verifier::Verifier(const Samples& s, const SampleIndex& index, std::vector<std::
   const std::size_t rstep = std::max<std::size_t>(1, eligible.size() / kRefs);
   for (std::size_t k = rstep / 2; k < eligible.size() && refs_.size() < kRefs; k += rstep) refs_.push_back(eligible[k]);
   // The lattice's own translations set the bar: on dense ornament a wrong map still lands most
-  // samples near some curve, while a true one does as well as the translations do (Liu et al.
-  // score symmetries against the translational one).
+  // samples near some curve, while a true one does about as well as the translations do.
   threshold_ = options.min_agreement_;
   double baseline = 1;
   for (const Point& t : lattice.two_ ? std::vector<Point>{lattice.t1_, lattice.t2_} : std::vector<Point>{lattice.t1_}) {
@@ -293,7 +292,7 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
     for (std::uint32_t q : members_) {
       if (s_.flags_[q] & kLineFlag) continue;
       if (std::abs(std::abs(s_.curvature_[q]) - kp) > 0.15 * kp) continue;
-      // |dκ/ds| is kept by every isometry and by reversing the curve (§4.3's scaling index
+      // |dκ/ds| is kept by every isometry and by reversing the curve (the paper §4.3 scaling index
       // uses it too); the slack covers a sample half a spacing off along the curve.
       if (std::abs(std::abs(s_.curvature_slope_[q]) - sp) > 0.3 * sp + kSlopeSlack * kp / s_.spacing_) continue;
       if (std::abs(Geom::dot(np, s_.normal(q))) < kCos) continue;
