@@ -262,6 +262,47 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
       ctx.set(t, tag::kShows, sid);
     }
   }
+  // Periodic patterns: the lattice's vectors at one cell, the cell dashed, the group named.
+  for (std::size_t i = 0; i < d.patterns_.size(); ++i) {
+    const Pattern& pat = d.patterns_[i];
+    if (pat.vectors_.empty()) continue;
+    const std::string pid = pattern_id(i);
+    const Point o = pat.origin_;
+    std::string data;
+    for (const Point& v : pat.vectors_) {
+      const double len = Geom::L2(v);
+      if (!(len > kEpsilon)) continue;
+      const Point to = o + v, u = v / len, n = Geom::rot90(u);
+      const double head = std::min(6 * w, 0.3 * len);
+      data += "M " + format_point(o) + " L " + format_point(to) + " M " + format_point(to - head * u + 0.5 * head * n) +
+              " L " + format_point(to) + " L " + format_point(to - head * u - 0.5 * head * n) + " ";
+    }
+    if (data.empty()) continue;
+    pugi::xml_node p = ctx.add_svg_child(layer, "path", "vecsym-" + pid);
+    p.append_attribute("d").set_value(data.c_str());
+    p.append_attribute("style").set_value(stroke_style(options.symmetry_colour_, 1.5 * w, "").c_str());
+    const std::string kind = pat.kind_ == PatternKind::kFrieze ? "Frieze" : "Wallpaper pattern";
+    label(p, kind + " " + pid + " · " + pat.group_);
+    ctx.set(p, tag::kShows, pid);
+    ++items;
+    if (pat.vectors_.size() == 2) {  // the cell
+      const Point a = pat.vectors_[0], b = pat.vectors_[1];
+      pugi::xml_node cell = ctx.add_svg_child(layer, "path", "vecsym-" + pid + "-cell");
+      cell.append_attribute("d").set_value(("M " + format_point(o + a) + " L " + format_point(o + a + b) + " L " +
+                                            format_point(o + b)).c_str());
+      cell.append_attribute("style").set_value(
+          stroke_style(options.symmetry_colour_, w, format_number(3 * w) + "," + format_number(2 * w)).c_str());
+      label(cell, "Cell of " + pid);
+    }
+    pugi::xml_node t = ctx.add_svg_child(layer, "text", "vecsym-" + pid + "-group");
+    t.append_attribute("x").set_value(format_number(o[0] + 4 * w).c_str());
+    t.append_attribute("y").set_value(format_number(o[1] - 4 * w).c_str());
+    t.append_attribute("style").set_value(("font-size:" + format_number(16 * w) +
+                                           "px;font-family:sans-serif;font-weight:bold;fill:" +
+                                           css_colour(options.symmetry_colour_) + ";stroke:none").c_str());
+    t.text().set(pat.group_.c_str());
+    label(t, "Group of " + pid);
+  }
   return items;
 }
 

@@ -9,6 +9,8 @@ template <class Options, class Visit>
 void visit_all(Options& o, Visit&& v) {
   // What to detect.
   v(OptionInfo{"symmetries", "find and report symmetries (paper §4.3); off skips the stage", &o.symmetries_});
+  v(OptionInfo{"patterns", "name friezes and wallpaper patterns made of repeating translations",
+               &o.patterns_});
   v(OptionInfo{"arrangements", "find elements and arrangements (paper §4.4-4.7)", &o.arrangements_});
   v(OptionInfo{"unwarp", "detect again around each arrangement path, straightened (paper §4.8)",
                &o.unwarping_});

@@ -105,6 +105,12 @@ Detection detect(const Document& document, const DetectOptions& options) {
     clock.skip();
     d.symmetries_ = name_symmetries(std::move(d.symmetries_), d.scene_, d.samples_, d.elements_, options.symmetry_);
     clock.lap("structure");
+    if (options.patterns_ && go_on("patterns")) {
+      PatternOptions po = options.pattern_;
+      po.deadline_ = deadline;
+      d.patterns_ = find_patterns(d.scene_, d.samples_, d.symmetries_, d.elements_, po);
+      clock.lap("patterns");
+    }
   }
   clock.finish();
   return d;

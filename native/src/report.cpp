@@ -114,6 +114,18 @@ json element_json(const Scene& scene, const Element& e, std::size_t index) {
   return j;
 }
 
+json pattern_json(const Pattern& p, std::size_t index) {
+  json vectors = json::array();
+  for (const Point& v : p.vectors_) vectors.push_back(point(v));
+  return {{"id", pattern_id(index)},
+          {"kind", p.kind_ == PatternKind::kFrieze ? "frieze" : "wallpaper"},
+          {"group", p.group_},
+          {"vectors", vectors},
+          {"origin", point(p.origin_)},
+          {"elements", id_list(p.elements_, element_id)},
+          {"symmetries", id_list(p.symmetries_, symmetry_id)}};
+}
+
 json arrangement_json(const Arrangement& a) {
   json pairs = json::array();
   for (auto [x, y] : a.pairs_) pairs.push_back({element_id(x), element_id(y)});
@@ -137,6 +149,7 @@ json arrangement_json(const Arrangement& a) {
 
 std::string element_id(std::size_t index) { return "e" + std::to_string(index + 1); }
 std::string class_id(std::size_t index) { return "c" + std::to_string(index + 1); }
+std::string pattern_id(std::size_t index) { return "p" + std::to_string(index + 1); }
 std::string symmetry_id(std::size_t index) { return "s" + std::to_string(index + 1); }
 
 json make_report(const Detection& d, const DetectOptions& options, const ReportOptions& report_options) {
@@ -186,6 +199,9 @@ json make_report(const Detection& d, const DetectOptions& options, const ReportO
   report["elements"] = array_of(0, ne);
   report["classes"] = std::move(classes);
   report["symmetries"] = array_of(ne, ne + ns);
+  json patterns = json::array();
+  for (std::size_t i = 0; i < d.patterns_.size(); ++i) patterns.push_back(pattern_json(d.patterns_[i], i));
+  report["patterns"] = std::move(patterns);
   report["arrangements"] = array_of(ne + ns, ne + ns + na);
   return report;
 }

@@ -10,6 +10,7 @@
 #include "vecsym/document.h"
 #include "vecsym/elements.h"
 #include "vecsym/matching.h"
+#include "vecsym/patterns.h"
 #include "vecsym/sampling.h"
 #include "vecsym/scene.h"
 #include "vecsym/symmetry.h"
@@ -25,7 +26,9 @@ struct DetectOptions {
   ElementOptions element_;
   ArrangementOptions arrangement_;
   UnwarpOptions unwarp_;
+  PatternOptions pattern_;
   bool symmetries_ = true;     ///< report symmetries
+  bool patterns_ = true;       ///< name the lattices of repeating translations (needs symmetries_)
   bool arrangements_ = true;   ///< find elements and arrangements
   bool unwarping_ = true;      ///< §4.8: detect again in the straightened space around each path
   /// Worker threads for independent work (matching sources, transformation spaces, un-warped
@@ -42,6 +45,7 @@ struct Detection {
   Samples samples_;
   std::vector<Match> matches_;
   std::vector<Symmetry> symmetries_;
+  std::vector<Pattern> patterns_;     ///< friezes and wallpaper patterns, named by group
   Elements elements_;
   std::vector<Arrangement> arrangements_;
   /// Wall time per stage in milliseconds ("scan", "sample", "match", "symmetry", "elements",

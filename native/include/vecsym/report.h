@@ -17,6 +17,7 @@ struct ReportOptions {
 std::string element_id(std::size_t index);
 std::string class_id(std::size_t index);
 std::string symmetry_id(std::size_t index);
+std::string pattern_id(std::size_t index);
 
 nlohmann::ordered_json make_report(const Detection& detection, const DetectOptions& options,
                            const ReportOptions& report_options = {});
