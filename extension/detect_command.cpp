@@ -58,7 +58,9 @@ Expected<CommandResult> run_detect(const DetectState& state, const std::string& 
     report = dump_report(make_report(detection, options, ReportOptions{state.timing_}));
   TagSummary tagged;
   if (svg) {
-    tagged = tag_document(document.xml_mutable(), detection, state.tag_);
+    TagOptions tag = state.tag_;
+    tag.deadline_ = detection.deadline_;  // a run ends within --time-limit plus the writing
+    tagged = tag_document(document.xml_mutable(), detection, tag);
     // Untouched documents go back byte for byte.
     result.stdout_ = (cleared.changed_ || tagged.changed_) ? serialize_document(document.xml()) : input;
   } else {

@@ -8,6 +8,26 @@
 namespace vecsym {
 namespace {
 
+/// True for an XML declaration that names an encoding other than UTF-8 (pugixml converted the
+/// ISO-8859-1 or UTF-16/32 input it came with to UTF-8).
+bool declares_other_encoding(pugi::xml_node node) {
+  if (node.type() != pugi::node_declaration) return false;
+  const pugi::xml_attribute encoding = node.attribute("encoding");
+  if (!encoding) return false;
+  std::string name = encoding.value();
+  for (char& c : name) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return name != "utf-8" && name != "utf8";
+}
+
+/// The XML declaration with its encoding turned into UTF-8, the encoding the document is
+/// written in, its other pseudo-attributes as they were.
+void print_utf8_declaration(pugi::xml_node declaration, std::ostream& out) {
+  out << "<?xml";
+  for (pugi::xml_attribute a : declaration.attributes())
+    out << ' ' << a.name() << "=\"" << (std::string_view(a.name()) == "encoding" ? "UTF-8" : a.value()) << '"';
+  out << "?>";
+}
+
 /// Names of the general entities the DOCTYPE's internal subset declares (`<!ENTITY name …>`;
 /// parameter entities `<!ENTITY % …>` are not referenced from content).
 std::vector<std::string> declared_entities(const pugi::xml_document& xml) {
@@ -60,7 +80,10 @@ std::string serialize_document(const pugi::xml_document& xml) {
   // each goes on its own line, as editors write them.
   std::ostringstream out;
   for (pugi::xml_node node : xml.children()) {
-    node.print(out, "", pugi::format_raw | pugi::format_no_declaration, pugi::encoding_utf8);
+    if (declares_other_encoding(node))
+      print_utf8_declaration(node, out);
+    else
+      node.print(out, "", pugi::format_raw | pugi::format_no_declaration, pugi::encoding_utf8);
     out << '\n';
   }
   std::vector<std::string> entities = declared_entities(xml);

@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 #include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "svg_values.h"
 #include "tag_context.h"
@@ -168,7 +170,7 @@ TagSummary tag_document(pugi::xml_document& xml, const Detection& d, const TagOp
   TagSummary summary;
   bool found = !d.elements_.elements_.empty() || !d.symmetries_.empty() || !d.arrangements_.empty();
   pugi::xml_node root = xml.document_element();
-  if (!found || !root) return summary;
+  if (!found || !root || options.deadline_.expired()) return summary;
   summary.changed_ = true;
   TagContext ctx(root, d);
   const auto& elements = d.elements_.elements_;
@@ -186,8 +188,12 @@ TagSummary tag_document(pugi::xml_document& xml, const Detection& d, const TagOp
     for (auto n : p.nodes_) ctx.ensure_id(n);
 
   // Elements: a group where the nodes are whole and consecutive, attributes in place otherwise.
+  // Out of time (the deadline is looked at every kDeadlineStride elements): the elements and
+  // arrangements not yet tagged stay untagged, the overlay is not drawn; what is tagged is valid.
+  constexpr std::size_t kDeadlineStride = 64;
   std::vector<pugi::xml_node> element_group(elements.size());
   for (std::size_t i = 0; i < elements.size(); ++i) {
+    if (i % kDeadlineStride == 0 && options.deadline_.expired()) return summary;
     const Placement& p = placements[i];
     std::string eid = element_id(i), cid = class_id(elements[i].class_);
     const auto& slot = ctx.slot(i);
@@ -214,7 +220,13 @@ TagSummary tag_document(pugi::xml_document& xml, const Detection& d, const TagOp
 
   // Arrangements: a group of element groups where they are consecutive siblings.
   std::vector<bool> grouped_in_arrangement(elements.size(), false);
+  // Position of each child among its parent's children, for the parents met so far: wrapping
+  // keeps the relative order of the siblings left, so one pass per parent serves every
+  // arrangement under it (a pass per arrangement was quadratic in a flat document).
+  std::unordered_map<NodeKey, std::size_t> sibling_index;
+  std::unordered_set<NodeKey> indexed;
   for (const auto& a : d.arrangements_) {
+    if (options.deadline_.expired()) return summary;
     if (!options.group_arrangements_ || a.elements_.empty()) continue;
     std::vector<pugi::xml_node> groups;
     bool ok = true;
@@ -224,9 +236,10 @@ TagSummary tag_document(pugi::xml_document& xml, const Detection& d, const TagOp
     }
     if (!ok) continue;
     pugi::xml_node parent = groups.front().parent();
-    std::map<NodeKey, std::size_t> sibling_index;
-    std::size_t k = 0;
-    for (auto c : parent.children()) sibling_index[c.internal_object()] = k++;
+    if (indexed.insert(parent.internal_object()).second) {
+      std::size_t k = 0;
+      for (auto c : parent.children()) sibling_index[c.internal_object()] = k++;
+    }
     std::sort(groups.begin(), groups.end(), [&](pugi::xml_node x, pugi::xml_node y) {
       return sibling_index[x.internal_object()] < sibling_index[y.internal_object()];
     });
@@ -243,7 +256,7 @@ TagSummary tag_document(pugi::xml_document& xml, const Detection& d, const TagOp
     ++summary.arrangement_groups_;
   }
 
-  if (options.overlay_) summary.overlay_items_ = draw_overlay(root, d, ctx, options.overlay_options_);
+  if (options.overlay_ && !options.deadline_.expired()) summary.overlay_items_ = draw_overlay(root, d, ctx, options.overlay_options_);
   return summary;
 }
 

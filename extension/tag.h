@@ -17,6 +17,10 @@ struct TagOptions {
   /// Draw the "vecsym detections" layer (default on).
   bool overlay_ = true;
   OverlayOptions overlay_options_;
+  /// Tagging stops at the next element group, arrangement or overlay item once this has passed
+  /// (default: no limit); detect sets it from Detection::deadline_, so that a run ends within
+  /// --time-limit plus the time to write what it has. What is tagged by then stays valid.
+  Deadline deadline_;
 };
 
 struct TagSummary {

@@ -5,7 +5,8 @@
 //     `vecsym clear` of the output that equals the input after canonicalisation.
 // Every child runs under a deadline and is killed when it passes it, so nothing here can hang.
 // The limit that applies to each case is named in a comment above it. Big inputs (1,000,000
-// segments, 10,000 transforms, 10,000 groups, use bombs, 50 MB) are generated into a temp dir.
+// segments, 10,000 transforms, 10,000 groups, use bombs, 50 MB, rows of 400,000 and 4,000,000
+// leaves, a symbol of 200,000) are generated into a temp dir (support/hostile.h).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -17,110 +18,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "support/files.h"
-#include "support/process.h"
+#include "support/bad_input.h"
 #include "support/canonical.h"
+#include "support/files.h"
+#include "support/hostile.h"
 #include "vecsym/document.h"
 
-namespace fs = std::filesystem;
-
-namespace {
-
-/// Deadlines. The machine the suite runs on may be loaded and the build may carry sanitizers,
-/// so these are far above what the cases need on an idle machine (well under a second each,
-/// except the 1,000,000-segment path and the 50 MB document: a few seconds in a release build).
-constexpr double kSmallSeconds = 120;
-constexpr double kBigSeconds = 540;
-
-using Run = vecsym::testing::ProcessRun;
+using namespace vecsym::testing::bad_input;
 using vecsym::testing::read_file;
-
-fs::path scratch() {
-  static const fs::path dir = vecsym::testing::scratch_dir("vecsym_test_bad_input_");
-  return dir;
-}
-
-fs::path write_file(const std::string& name, const std::string& bytes) {
-  return vecsym::testing::write_file(scratch() / name, bytes);
-}
-
-fs::path bad(const std::string& name) { return fs::path(VECSYM_TEST_DATA) / "bad" / name; }
-
-/// Run the executable with `args`, stdin from `stdin_path`, killed after `deadline` seconds.
-Run run(const std::vector<std::string>& args, double deadline = kSmallSeconds,
-        const fs::path& stdin_path = "/dev/null") {
-  return vecsym::testing::run_vecsym(args, deadline, stdin_path, scratch());
-}
-
-/// A clear error: one stderr line starting "vecsym: " (then `prefix`), nothing on stdout, exit 2.
-void require_error(const Run& r, const std::string& prefix = "") {
-  vecsym::testing::require_clear_error(r, "vecsym: " + prefix);
-}
-
-/// Correct handling: exit 0, empty stderr, a document that loads again.
-void require_document(const Run& r) {
-  INFO("stderr: " << r.err_.substr(0, 500) << " (" << r.seconds_ << " s)");
-  REQUIRE_FALSE(r.timed_out_);
-  REQUIRE(r.code_ == 0);
-  CHECK(r.err_.empty());
-  auto again = vecsym::load_document(r.out_);
-  INFO("output does not load: " << (again ? "" : again.error().message_));
-  CHECK(static_cast<bool>(again));
-}
-
-/// Correct handling for --format=json: exit 0, empty stderr, a JSON report.
-nlohmann::json require_report(const Run& r) {
-  INFO("stderr: " << r.err_.substr(0, 500) << " (" << r.seconds_ << " s)");
-  REQUIRE_FALSE(r.timed_out_);
-  REQUIRE(r.code_ == 0);
-  CHECK(r.err_.empty());
-  nlohmann::json report = nlohmann::json::parse(r.out_, nullptr, false);
-  REQUIRE_FALSE(report.is_discarded());
-  REQUIRE(report.contains("document"));
-  return report;
-}
-
-/// detect → clear gives back the input (after canonicalisation); detect and clear both succeed.
-std::string require_round_trip(const fs::path& in, double deadline = kSmallSeconds,
-                               const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> args{"detect"};
-  args.insert(args.end(), extra.begin(), extra.end());
-  args.push_back(in.string());
-  Run detected = run(args, deadline);
-  require_document(detected);
-  fs::path tagged = write_file(in.filename().string() + ".tagged.svg", detected.out_);
-  Run cleared = run({"clear", tagged.string()}, deadline);
-  require_document(cleared);
-  const std::string input = read_file(in);
-  CHECK(vecsym::test::canonical_xml(cleared.out_) == vecsym::test::canonical_xml(input));
-  return detected.out_;
-}
-
-/// Edit on an input: either a clear error (nothing to edit) or a document; never anything else.
-void require_edit_is_safe(const fs::path& in, const std::vector<std::string>& ids = {},
-                          double deadline = kSmallSeconds) {
-  std::vector<std::string> args{"edit", "--spacing=1.5"};
-  for (const auto& id : ids) args.push_back("--id=" + id);
-  args.push_back(in.string());
-  Run r = run(args, deadline);
-  INFO("edit stderr: " << r.err_);
-  REQUIRE_FALSE(r.timed_out_);
-  if (r.code_ == 0)
-    require_document(r);
-  else
-    require_error(r);
-}
-
-std::string triangle(const std::string& id, double x, double y) {
-  std::ostringstream s;
-  s << "<path id=\"" << id << "\" d=\"M " << x << ' ' << y << " L " << x + 10 << ' ' << y << " L "
-    << x + 5 << ' ' << y + 10 << " Z\"/>";
-  return s.str();
-}
-
-const std::string kSvgOpen = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">";
-
-}  // namespace
 
 // --- Unreadable documents: one error line. Limit: none needed (the parser is linear). ---
 
@@ -177,17 +82,45 @@ TEST_CASE("bad input: an svg:svg prefixed root is read and tagged") {
   require_edit_is_safe(bad("prefixed_root.svg"), {"t1"});
 }
 
-TEST_CASE("bad input: non-UTF-8 bytes are kept byte for byte") {
-  std::string tagged = require_round_trip(bad("non_utf8.svg"));
-  CHECK(tagged.find("caf\xe9 \xff\xfe na\xefve") != std::string::npos);
-  Run cleared = run({"clear", bad("non_utf8.svg").string()});
-  require_document(cleared);
-  CHECK(cleared.out_ == read_file(bad("non_utf8.svg")));
-  require_edit_is_safe(bad("non_utf8.svg"));
-  // Regression (fuzzer): the JSON report of a document with non-UTF-8 ids aborted in
-  // nlohmann::json::dump; invalid bytes now become U+FFFD.
-  auto report = require_report(run({"detect", "--format=json", bad("non_utf8.svg").string()}));
-  CHECK(report["elements"].size() == 2);
+// Limit: input read as UTF-8 (no BOM, no other encoding declared) must be UTF-8; otherwise the
+// clear error names the first bad byte's offset (the output would carry invalid UTF-8 through).
+TEST_CASE("bad input: bytes that are not UTF-8 and no declared encoding give the clear error") {
+  for (const char* command : {"detect", "clear", "edit"}) {
+    INFO(command);
+    Run r = run({command, bad("non_utf8.svg").string()});
+    require_error(r, "cannot read document: invalid UTF-8 at byte offset 75");
+    CHECK(r.err_.find("(line 2") != std::string::npos);
+  }
+  // Latin-1 without a declaration: <title>café</title>, é a single byte 0xE9.
+  const std::string latin1 = kSvgOpen + "<title>caf\xe9</title>" + triangle("a", 1, 1) + triangle("b", 40, 1) + "</svg>\n";
+  fs::path undeclared = write_file("latin1_undeclared.svg", latin1);
+  Run r = run({"detect", "--format=json", undeclared.string()});
+  require_error(r, "cannot read document: invalid UTF-8 at byte offset " + std::to_string(latin1.find('\xe9')));
+  // Overlong forms and surrogates are not UTF-8 either.
+  for (const char* bytes : {"\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xe2\x82"}) {
+    fs::path in = write_file("bad_sequence.svg", kSvgOpen + "<title>" + bytes + "</title></svg>\n");
+    require_error(run({"detect", in.string()}), "cannot read document: invalid UTF-8 at byte offset ");
+  }
+}
+
+// The same bytes with their encoding declared (ISO-8859-1), or in UTF-16 with a BOM: read,
+// detected and written back as UTF-8 with a declaration that says so.
+TEST_CASE("bad input: ISO-8859-1 and UTF-16 documents that say so are read") {
+  const std::string body = kSvgOpen + "<title>caf\xe9</title>" + triangle("a", 1, 1) + triangle("b", 40, 1) +
+                           triangle("c", 70, 1) + "</svg>\n";
+  fs::path latin1 = write_file("latin1.svg", "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n" + body);
+  Run detected = run({"detect", latin1.string()});
+  require_document(detected);
+  CHECK(detected.out_.find("caf\xc3\xa9") != std::string::npos);
+  CHECK(detected.out_.find("encoding=\"UTF-8\"") != std::string::npos);
+  auto report = require_report(run({"detect", "--format=json", latin1.string()}));
+  CHECK(report["elements"].size() == 3);
+  require_round_trip(latin1);
+  std::string utf16 = "\xff\xfe";  // UTF-16LE BOM, then the ASCII of the UTF-8 document widened
+  const std::string ascii = kSvgOpen + triangle("a", 1, 1) + triangle("b", 40, 1) + triangle("c", 70, 1) + "</svg>\n";
+  for (char c : ascii) utf16 += std::string{c, '\0'};
+  auto wide = require_report(run({"detect", "--format=json", write_file("utf16.svg", utf16).string()}));
+  CHECK(wide["elements"].size() == 3);
 }
 
 TEST_CASE("bad input: a UTF-8 byte order mark") {
@@ -414,12 +347,141 @@ TEST_CASE("bad input: a detection that reaches --time-limit stops early and says
   nlohmann::json cut = require_report(run({"detect", "--format=json", "--time-limit=0.000001", in.string()}));
   REQUIRE(cut["document"].contains("stopped_at"));
   const std::string stage = cut["document"]["stopped_at"].get<std::string>();
-  CHECK((stage == "sample" || stage == "match" || stage == "symmetry" || stage == "elements" ||
+  CHECK((stage == "scan" || stage == "sample" || stage == "match" || stage == "symmetry" || stage == "elements" ||
          stage == "arrangements" || stage == "unwarp"));
   CHECK(require_round_trip(in, kSmallSeconds, {"--time-limit=0.000001"}).size() > 0);
   nlohmann::json full = require_report(run({"detect", "--format=json", "--time-limit=0", in.string()}));
   CHECK_FALSE(full["document"].contains("stopped_at"));
   CHECK(full["elements"].size() >= 400);
+}
+
+// --- Bounded in time and memory: --time-limit and --max-memory-mb (default 2048 MiB). ---
+// The heavy cases run each child under a 4 GiB address-space limit (RLIMIT_AS): memory the
+// budget does not hold shows here as an "out of memory" line (exit 1) or a signal, never as a
+// machine that swaps. They pass --time-limit=10: the default 30 s would only keep CI waiting
+// longer for the same check, that a run ends within the limit plus the time to write what it
+// has (5 s allowed), at no more than 2 GiB peak RSS. They are skipped in the sanitizer build
+// (kSanitized): ASan reserves terabytes of address space, and time and memory there are several
+// times a release build's, so neither bound would mean anything.
+
+namespace {
+
+constexpr double kLimitSeconds = 10;
+constexpr double kWriteSeconds = 5;
+constexpr long kMaxRssKiB = 2L << 20;
+const vecsym::testing::ProcessLimits kFourGiB{std::size_t{4} << 30};
+
+/// detect with --time-limit=10 and the JSON report beside the tagged SVG, under 4 GiB; checks the
+/// bounds and that the output loads, and returns the report's document object.
+nlohmann::json require_bounded(const fs::path& in, const std::vector<std::string>& extra = {}) {
+  const fs::path report = scratch() / (in.filename().string() + ".json");
+  std::vector<std::string> args{"detect", "--time-limit=10", "--report=" + report.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  args.push_back(in.string());
+  Run r = run(args, kBigSeconds, "/dev/null", kFourGiB);
+  INFO("stderr: " << r.err_.substr(0, 500) << " (" << r.seconds_ << " s, " << r.peak_rss_kb_ / 1024 << " MiB)");
+  CHECK(r.signal_ == 0);
+  REQUIRE_FALSE(r.timed_out_);
+  REQUIRE(r.code_ == 0);
+  CHECK(r.err_.empty());
+  CHECK(r.seconds_ <= kLimitSeconds + kWriteSeconds);
+  CHECK(r.peak_rss_kb_ <= kMaxRssKiB);
+  CHECK(static_cast<bool>(vecsym::load_document(r.out_)));
+  nlohmann::json parsed = nlohmann::json::parse(read_file(report), nullptr, false);
+  REQUIRE_FALSE(parsed.is_discarded());
+  INFO("document: " << parsed["document"].dump());
+  return parsed["document"];
+}
+
+}  // namespace
+
+// Limits: --time-limit (scanning, sampling and matching look at it too) and --max-memory-mb.
+// Before both: 103 s and 9.3 GB peak RSS, 98 s of it matching.
+TEST_CASE("bad input: 400,000 copies of one leaf in a row end within --time-limit and 2 GiB") {
+  if (kSanitized) return;
+  const fs::path in = write_file("leaf_row.svg", vecsym::testing::leaf_row(400'000));
+  const nlohmann::json doc = require_bounded(in);
+  CHECK(doc["curves"].get<std::size_t>() > 0);
+  CHECK((doc.contains("stopped_at") || doc.contains("degraded")));
+}
+
+// Limit: --max-input-mb (default 256 MiB): ten times that row (4,000,000 leaves, 380 MB) is the
+// clear error, read no further than the limit.
+TEST_CASE("bad input: a flat row ten times larger is refused at --max-input-mb") {
+  if (kSanitized) return;
+  const fs::path in = write_file("leaf_row_x10.svg", vecsym::testing::leaf_row(4'000'000));
+  Run r = run({"detect", in.string()}, kBigSeconds, "/dev/null", kFourGiB);
+  require_error(r, "cannot read document: document is larger than the limit of 268435456 bytes");
+  CHECK(r.peak_rss_kb_ <= kMaxRssKiB);
+  std::error_code ignored;
+  fs::remove(in, ignored);
+}
+
+// Limits: --max-use-elements (default 1,000,000 instantiated), then --max-memory-mb. Ten uses of
+// a group of ten uses of … four levels, forty at the top: 400,000 leaves from 888,881 instanced
+// elements, just under the limit. Before the budget this aborted in std::bad_alloc under 6 GB.
+// The curves the budget leaves out are counted with the cut references (skipped.use_limit).
+TEST_CASE("bad input: <use> fan-out to 400,000 leaves just under --max-use-elements") {
+  if (kSanitized) return;
+  const std::vector<int> fans{10, 10, 10, 10, 40};
+  REQUIRE(vecsym::testing::use_fan_out_elements(fans) < 1'000'000);
+  const nlohmann::json doc = require_bounded(write_file("use_fan_out.svg", vecsym::testing::use_fan_out(fans)));
+  if (doc.contains("degraded") && doc["degraded"].dump().find("curves ") != std::string::npos)
+    CHECK(doc["skipped"]["use_limit"].get<int>() > 0);
+  // 10^9 copies at the default limits: cut at 1,000,000 elements, counted, bounded as well.
+  const nlohmann::json bomb =
+      require_bounded(write_file("use_bomb_default.svg", vecsym::testing::use_fan_out({10, 10, 10, 10, 10, 10, 10, 10, 10})));
+  CHECK(bomb["skipped"]["use_limit"].get<int>() >= 1);
+}
+
+// Limit: none beyond the others: a <symbol> of 200,000 leaves drawn once through one <use>
+// (200,001 instanced elements) is an ordinary big drawing.
+TEST_CASE("bad input: a huge <symbol> referenced once") {
+  if (kSanitized) return;
+  const nlohmann::json doc = require_bounded(write_file("huge_symbol.svg", vecsym::testing::huge_symbol(200'000)));
+  CHECK(doc["skipped"]["use_limit"].get<int>() == 0);
+  CHECK(doc["curves"].get<std::size_t>() > 0);
+}
+
+// Limits: --max-use-elements, --max-use-depth and --max-curves, each one under and one over
+// (small limits, so that this runs in the sanitizer build as well).
+TEST_CASE("bad input: <use> fan-out, <use> chains and curves just under and just over each limit") {
+  auto cut = [](const fs::path& in, const std::string& option) {
+    auto report = require_report(run({"detect", "--format=json", "--time-limit=0", option, in.string()}));
+    return report["document"]["skipped"]["use_limit"].get<int>();
+  };
+  using vecsym::testing::use_fan_out;
+  REQUIRE(vecsym::testing::use_fan_out_elements({10, 10, 4}) == 889);
+  CHECK(cut(write_file("fan_889.svg", use_fan_out({10, 10, 4})), "--max-use-elements=889") == 0);
+  CHECK(cut(write_file("fan_889.svg", use_fan_out({10, 10, 4})), "--max-use-elements=888") >= 1);
+  const fs::path chain = write_file("chain_32.svg", vecsym::testing::use_chain(32));
+  CHECK(cut(chain, "--max-use-depth=32") == 0);
+  CHECK(cut(chain, "--max-use-depth=31") >= 1);
+  const fs::path row = write_file("row_100.svg", vecsym::testing::leaf_row(100));  // 200 curves
+  CHECK(cut(row, "--max-curves=200") == 0);
+  CHECK(cut(row, "--max-curves=199") >= 1);
+}
+
+// Limit: none needed (the parser is linear): 1,000 small documents concatenated into one file
+// are either the clear error or read as far as XML allows; never anything else, quickly.
+TEST_CASE("bad input: many small documents concatenated") {
+  const std::string one = "<?xml version=\"1.0\"?>\n" + kSvgOpen + triangle("a", 1, 1) + triangle("b", 40, 1) + "</svg>\n";
+  const std::string bare = one.substr(one.find('\n') + 1);  // without the XML declaration
+  std::string many, many_bare;
+  for (int k = 0; k < 1'000; ++k) {
+    many += one;
+    many_bare += bare;
+  }
+  for (const std::string& doc : {many, many_bare}) {
+    Run r = run({"detect", write_file("concatenated.svg", doc).string()});
+    INFO("stderr: " << r.err_);
+    CHECK(r.signal_ == 0);
+    REQUIRE_FALSE(r.timed_out_);
+    if (r.code_ == 0)
+      require_document(r);
+    else
+      require_error(r, "cannot read document: ");
+  }
 }
 
 // --- Tagging and editing. ---

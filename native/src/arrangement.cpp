@@ -42,6 +42,7 @@ void chains_in_space(const std::vector<Item>& items, const std::vector<Cluster>&
   std::vector<int> chain_of(items.size(), -1);
   std::vector<Chain> found;
   for (const Cluster& cluster : clusters) {
+    if (options.deadline_.expired()) break;  // out of time: the chains found so far are kept
     const auto edges = remove_redundant(cluster.edges_, chain_of);
     for (Chain& c : connect_chains(items, edges, options)) {
       if (int(c.items_.size()) < options.min_elements_) continue;
@@ -205,6 +206,7 @@ std::vector<Arrangement> find_arrangements(const Elements& elements, const Arran
   auto is_group = [&](std::size_t c) { return !elements.elements_[elements.classes_[c].prototype_].members_.empty(); };
   std::stable_partition(class_order.begin(), class_order.end(), is_group);
   for (std::size_t c : class_order) {
+    if (options.deadline_.expired()) break;  // out of time: the classes left are not arranged
     const ElementClass& element_class = elements.classes_[c];
     if (is_group(c) && !options.hierarchy_) continue;
     if (options.mirrored_) {
@@ -237,7 +239,7 @@ std::vector<Arrangement> find_arrangements(const Elements& elements, const Arran
   }
   for (std::size_t k = 0; k < found.size(); ++k) found[k].id_ = "a" + std::to_string(k + 1);
   const std::size_t next_id = found.size();
-  if (options.merge_paths_) found = merge_arrangements(std::move(found), elements, options, next_id);
+  if (options.merge_paths_ && !options.deadline_.expired()) found = merge_arrangements(std::move(found), elements, options, next_id);
   return found;
 }
 

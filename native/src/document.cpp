@@ -32,6 +32,40 @@ Error located(std::string message, std::string_view bytes, std::size_t offset) {
   return Error{std::move(message), line, column};
 }
 
+/// Offset of the first byte that does not belong to a well-formed UTF-8 sequence (RFC 3629: no
+/// overlong forms, no surrogates, nothing past U+10FFFF), or npos when there is none.
+std::size_t invalid_utf8(std::string_view bytes) {
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::size_t n = bytes.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = b[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t length = 0;
+    unsigned char low = 0x80, high = 0xBF;  // range of the second byte
+    if (c >= 0xC2 && c <= 0xDF) {
+      length = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      length = 3;
+      if (c == 0xE0) low = 0xA0;
+      if (c == 0xED) high = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      length = 4;
+      if (c == 0xF0) low = 0x90;
+      if (c == 0xF4) high = 0x8F;
+    } else {
+      return i;
+    }
+    if (i + length > n || b[i + 1] < low || b[i + 1] > high) return i;
+    for (std::size_t k = 2; k < length; ++k)
+      if ((b[i + k] & 0xC0) != 0x80) return i;
+    i += length;
+  }
+  return std::string_view::npos;
+}
+
 }  // namespace
 
 std::string_view local_name(pugi::xml_node node) {
@@ -58,14 +92,22 @@ Expected<Document> load_document(std::string_view bytes, const LoadOptions& opti
     return Error{"empty document", 0, 0};
   }
   Document document;
-  // encoding_auto: UTF-8 unless a BOM or the declaration says UTF-16/32 or Latin-1. Invalid
-  // UTF-8 sequences are kept as bytes; nothing here decodes them.
+  // encoding_auto: UTF-8 unless a BOM or the declaration says UTF-16/32 or Latin-1 (which pugixml
+  // converts to UTF-8). Input read as UTF-8 must be UTF-8: anything else would be carried into
+  // the output as invalid bytes.
   const pugi::xml_parse_result result =
       document.xml_mutable().load_buffer(bytes.data(), bytes.size(), kParseFlags, pugi::encoding_auto);
   if (!result) {
     std::size_t offset = result.offset < 0 ? 0 : static_cast<std::size_t>(result.offset);
     // pugixml reports offsets in the converted buffer; for UTF-8 input that is the input itself.
     return located(result.description(), bytes, offset);
+  }
+  if (result.encoding == pugi::encoding_utf8) {
+    if (const std::size_t bad = invalid_utf8(bytes); bad != std::string_view::npos)
+      return located("invalid UTF-8 at byte offset " + std::to_string(bad) +
+                         ": the document is not UTF-8 and its XML declaration names no other encoding "
+                         "vecsym reads (ISO-8859-1, UTF-16, UTF-32)",
+                     bytes, bad);
   }
   const pugi::xml_node root = document.root();
   if (!root) return Error{"no root element", 0, 0};

@@ -48,11 +48,18 @@ class Matcher {
  public:
   /// Sources matched per task.
   static constexpr std::size_t kChunk = 256;
+  /// Sources matched between two looks at the deadline.
+  static constexpr std::size_t kDeadlineStride = 32;
+  /// Under a match budget: chunks of sources matched first, spread evenly, to predict the count
+  /// (only when there are at least kPilotMinChunks chunks; fewer cannot pass a budget by much).
+  static constexpr std::size_t kPilotChunks = 16;
+  static constexpr std::size_t kPilotMinChunks = 64;
 
   Matcher(const Samples& samples, const MatchOptions& options)
       : s_(samples), o_(options), size_(samples.scale_.scene_size_ > 0 ? samples.scale_.scene_size_ : 1.0) {
     eps_ = o_.distance_tolerance_ * size_;
     half_ = std::clamp(o_.neighbourhood_ / 2, 1, 31);
+    candidates_ = std::max(1, o_.max_candidates_);
   }
 
   /// Classification, corner edges and the signature indices: what match_source() reads.
@@ -106,10 +113,29 @@ class Matcher {
     const std::vector<std::uint32_t> sources = this->sources();
     // Matched in chunks whose results are concatenated in order: the same matches on any
     // number of threads.
-    std::vector<std::vector<Match>> found(chunk_count(sources.size(), kChunk));
+    const std::size_t chunks = chunk_count(sources.size(), kChunk);
+    std::vector<std::vector<Match>> found(chunks);
+    std::vector<char> done(chunks, 0), cut(chunks, 0);
+    if (o_.max_matches_ > 0) plan_budget(sources, found, done, threads);
+    // Under a budget no chunk keeps more than twice its even share, so that the matches stay
+    // within twice the budget whatever the pilot missed.
+    const std::size_t chunk_cap =
+        o_.max_matches_ > 0 ? std::max<std::size_t>(1, 2 * o_.max_matches_ / std::max<std::size_t>(1, chunks))
+                            : SIZE_MAX;
     parallel_for_chunks(sources.size(), kChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
-      for (std::size_t k = begin; k < end; ++k) match_source(sources[k], found[c]);
+      if (done[c]) return;
+      for (std::size_t k = begin; k < end; ++k) {
+        // Out of time: the sources not yet matched are left out (the pipeline names the stage).
+        if ((k - begin) % kDeadlineStride == 0 && o_.deadline_.expired()) return;
+        match_source(sources[k], found[c]);
+        if (found[c].size() >= chunk_cap) {
+          found[c].resize(chunk_cap);
+          cut[c] = 1;
+          return;
+        }
+      }
     });
+    if (o_.degraded_ && std::find(cut.begin(), cut.end(), 1) != cut.end()) o_.degraded_->cut_ = true;
     std::vector<Match> out;
     std::size_t total = 0;
     for (const auto& f : found) total += f.size();
@@ -122,11 +148,45 @@ class Matcher {
   }
 
  private:
+  /// Under MatchOptions::max_matches_: matches kPilotChunks chunks spread over the sources (marked
+  /// done, their matches kept) and predicts the total from them. When the prediction passes the
+  /// budget, candidates_ shrinks in proportion (matches of repeated shapes grow with the
+  /// candidates examined), the pilot chunks are matched again with it, and the earlier pass is
+  /// not read (its candidate lists were longer).
+  void plan_budget(const std::vector<std::uint32_t>& sources, std::vector<std::vector<Match>>& found,
+                   std::vector<char>& done, int threads) {
+    const std::size_t chunks = found.size();
+    if (chunks < kPilotMinChunks) return;
+    const std::size_t stride = chunks / kPilotChunks;
+    std::vector<std::size_t> pilot;
+    for (std::size_t p = 0; p < kPilotChunks; ++p) pilot.push_back(stride / 2 + p * stride);
+    parallel_for(pilot.size(), threads, [&](std::size_t p) {
+      const std::size_t c = pilot[p];
+      for (std::size_t k = c * kChunk; k < std::min(sources.size(), (c + 1) * kChunk); ++k)
+        match_source(sources[k], found[c]);
+    });
+    std::size_t pilot_matches = 0, pilot_sources = 0;
+    for (std::size_t c : pilot) {
+      pilot_matches += found[c].size();
+      pilot_sources += std::min(sources.size(), (c + 1) * kChunk) - c * kChunk;
+    }
+    const double predicted = double(pilot_matches) * double(sources.size()) / double(std::max<std::size_t>(1, pilot_sources));
+    if (predicted <= double(o_.max_matches_)) {
+      for (std::size_t c : pilot) done[c] = 1;
+      return;
+    }
+    candidates_ = std::max(1, int(double(candidates_) * double(o_.max_matches_) / predicted));
+    for (std::size_t c : pilot) std::vector<Match>().swap(found[c]);
+    earlier_ = nullptr;
+    if (o_.degraded_) o_.degraded_->candidates_ = candidates_;
+  }
+
   const Samples& s_;
   const MatchOptions& o_;
   double size_;
   double eps_;
   int half_;
+  int candidates_ = 1;  ///< max_candidates_, or fewer under a match budget (plan_budget)
   std::vector<char> usable_, corner_;
   std::vector<Point> feature_;        ///< unit direction: curvature vector, or corner bisector
   std::vector<double> feature_angle_; ///< its angle, radians (atan2 once per sample, not per pair)
@@ -241,7 +301,7 @@ class Matcher {
     auto first = std::lower_bound(index.begin(), index.end(), Keyed{lo, 0});
     auto last = std::upper_bound(index.begin(), index.end(), Keyed{hi, UINT32_MAX});
     if (first >= last) return {};
-    const auto cap = static_cast<std::size_t>(std::max(1, o_.max_candidates_));
+    const auto cap = static_cast<std::size_t>(candidates_);
     auto nearer = [key](const Keyed& a, const Keyed& b) {
       const double da = std::abs(a.key_ - key), db = std::abs(b.key_ - key);
       return da < db || (da == db && a.index_ < b.index_);

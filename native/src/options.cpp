@@ -19,6 +19,9 @@ void visit_all(Options& o, Visit&& v) {
                &o.unwarp_.redetect_});
   v(OptionInfo{"time-limit", "seconds one detection may take before it stops early (0: no limit)",
                &o.time_limit_});
+  v(OptionInfo{"max-memory-mb",
+               "memory budget of one detection in MiB; heavy stages degrade to stay within it, the report says how (0: none)",
+               &o.max_memory_mb_});
   v(OptionInfo{"reflection", "look for mirror symmetries", &o.match_.reflection_});
   v(OptionInfo{"rotation", "look for rotational symmetries", &o.match_.rotation_});
   v(OptionInfo{"translation", "look for translational symmetries", &o.match_.translation_});

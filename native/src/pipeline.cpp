@@ -7,6 +7,7 @@
 #include <future>
 #include <thread>
 
+#include "memory_budget.h"
 #include "parallel.h"
 
 namespace vecsym {
@@ -40,16 +41,24 @@ Detection detect(const Document& document, const DetectOptions& options) {
   Detection d;
   StageClock clock(d.timing_ms_);
   const Deadline deadline = Deadline::after(options.time_limit_);
+  d.deadline_ = deadline;
   DetectOptions limited = options;  // the stages that check the deadline themselves
   limited.element_.deadline_ = deadline;
   limited.symmetry_.deadline_ = deadline;
+  limited.scan_.deadline_ = deadline;
+  limited.sample_.deadline_ = deadline;
+  limited.match_.deadline_ = deadline;
+  limited.arrangement_.deadline_ = deadline;
+  share_memory(limited);
+  MatchDegraded match_degraded;
   // Each stage runs only while there is time left; a stage that is not reached is named.
   auto go_on = [&](const char* next) {
     if (!deadline.expired()) return true;
     if (d.stopped_at_.empty()) d.stopped_at_ = next;
     return false;
   };
-  d.scene_ = scan(document, options.scan_);
+  d.scene_ = scan(document, limited.scan_);
+  if (deadline.expired()) d.stopped_at_ = "scan";  // cut short inside the stage
   clock.lap("scan");
   if (d.scene_.curves_.empty() || !(d.scene_.size_ > 0)) {
     clock.finish();
@@ -57,13 +66,18 @@ Detection detect(const Document& document, const DetectOptions& options) {
   }
   const int threads = effective_threads(options.threads_);
   if (go_on("sample")) {
-    d.samples_ = sample(d.scene_, options.sample_, threads);
+    d.samples_ = sample(d.scene_, limited.sample_, threads);
+    if (deadline.expired()) d.stopped_at_ = "sample";  // cut short inside the stage
     clock.lap("sample");
   }
   if (go_on("match")) {
-    d.matches_ = match(d.samples_, options.match_, threads);
+    MatchOptions match_options = limited.match_;
+    match_options.degraded_ = &match_degraded;
+    d.matches_ = match(d.samples_, match_options, threads);
+    if (deadline.expired()) d.stopped_at_ = "match";  // cut short inside the stage
     clock.lap("match");
   }
+  note_degraded(d, options, match_degraded);
   // Symmetries and elements both read only the samples and matches (elements come from the
   // matches alone, §4.4), and nothing after elements reads the symmetries: with two threads,
   // symmetry detection runs beside elements, arrangements and un-warping, so that each fills
@@ -90,7 +104,8 @@ Detection detect(const Document& document, const DetectOptions& options) {
     if (options.arrangement_.hierarchy_) add_groups(d.elements_, options.arrangement_);
     clock.lap("elements");
     if (go_on("arrangements")) {
-      d.arrangements_ = find_arrangements(d.elements_, options.arrangement_, d.scene_.size_);
+      d.arrangements_ = find_arrangements(d.elements_, limited.arrangement_, d.scene_.size_);
+      if (deadline.expired()) d.stopped_at_ = "arrangements";  // cut short inside the stage
       clock.lap("arrangements");
     }
     if (options.unwarping_ && go_on("unwarp")) {

@@ -150,6 +150,7 @@ json make_report(const Detection& d, const DetectOptions& options, const ReportO
   doc["samples"] = d.samples_.size();
   doc["matches"] = d.matches_.size();
   if (!d.stopped_at_.empty()) doc["stopped_at"] = d.stopped_at_;  // the time limit cut detection short
+  if (!d.degraded_.empty()) doc["degraded"] = d.degraded_;  // what the memory budget gave up
 
   json report = {{"format", "vecsym-report"}, {"version", 1}, {"generator", "vecsym " VECSYM_VERSION},
                  {"document", doc}, {"parameters", parameters(options)}};

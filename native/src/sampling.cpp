@@ -3,6 +3,7 @@
 #include "vecsym/sampling.h"
 
 #include "curve_derivatives.h"
+#include "memory_budget.h"
 #include "parallel.h"
 
 #include "vecsym/curve_length.h"
@@ -490,7 +491,10 @@ Samples sample(const Scene& scene, const SampleOptions& options, int threads, co
   const std::size_t n = scene.curves_.size();
   constexpr std::size_t kChunk = 32;
   std::vector<std::vector<double>> lengths(n);
+  // Out of time: the chunks not yet begun are left out (a chunk is 32 curves).
+  auto expired = [&options] { return options.deadline_.expired(); };
   parallel_for_chunks(n, kChunk, threads, [&](std::size_t, std::size_t begin, std::size_t end) {
+    if (expired()) return;
     for (std::size_t k = begin; k < end; ++k) {
       const Geom::Path& path = scene.curves_[k].path_;
       for (std::size_t seg = 0; seg < path.size_closed(); ++seg) lengths[k].push_back(curve_length(path[seg], spacing));
@@ -502,11 +506,23 @@ Samples sample(const Scene& scene, const SampleOptions& options, int threads, co
     for (double length : curve) total += length;
   if (options.max_samples_ > 0 && total / spacing > double(options.max_samples_))
     spacing = total / double(options.max_samples_);
+  // The memory budget likewise, and it is reported when it widened the spacing. Samples that do
+  // not depend on the spacing (the corners and the ends of each piece between them) are counted
+  // by the estimate's floor of two per curve; the rest of the share goes to the spacing.
+  if (options.max_bytes_ > 0) {
+    const double most = double(options.max_bytes_ / kBytesPerSample) - 2.0 * double(n);
+    if (total / spacing > most) {
+      out.unbudgeted_spacing_ = spacing;
+      spacing = most > 1 ? total / most : std::max(spacing, total);
+    }
+  }
+  if (expired()) return out;
   out.spacing_ = spacing;
   const bool reuse = earlier.samples_ && earlier.run_of_curve_.size() == n && earlier.samples_->spacing_ == spacing &&
                      earlier.samples_->scale_.scene_size_ == scene.size_;
   std::vector<Samples> parts(chunk_count(n, kChunk));
   parallel_for_chunks(n, kChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+    if (expired()) return;
     for (std::size_t k = begin; k < end; ++k) {
       if (reuse && earlier.run_of_curve_[k] >= 0)
         copy_run(*earlier.samples_, std::size_t(earlier.run_of_curve_[k]), k, parts[c]);

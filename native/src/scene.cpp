@@ -24,6 +24,15 @@ namespace {
 using svg::Axis;
 using svg::ViewportSize;
 
+/// Elements visited between two looks at the deadline (a look costs a clock read).
+constexpr std::size_t kDeadlineStride = 256;
+/// Estimated memory of one scene curve and of each of its segments (lib2geom keeps every
+/// segment as its own heap object with heap-held coefficients), and of one scene node, in bytes.
+/// Measured on leaves of cubic segments: peak RSS over curves scanned, rounded up.
+constexpr std::size_t kCurveBytes = 400;
+constexpr std::size_t kSegmentBytes = 160;
+constexpr std::size_t kNodeBytes = 200;
+
 /// Next element after `node` in document order inside the subtree of `stop`, without recursion.
 pugi::xml_node next_preorder(pugi::xml_node node, pugi::xml_node stop) {
   if (pugi::xml_node child = node.first_child()) return child;
@@ -143,7 +152,9 @@ class Walker {
     start.node_ = root;
     start.selected_ = selection_.empty();
     stack_.push_back(start);
-    while (!stack_.empty()) {
+    for (std::size_t visited = 0; !stack_.empty(); ++visited) {
+      // Out of time: the elements not yet visited are left out (the pipeline names the stage).
+      if (visited % kDeadlineStride == 0 && options_.deadline_.expired()) break;
       Frame frame = std::move(stack_.back());
       stack_.pop_back();
       visit(frame);
@@ -443,6 +454,7 @@ class Walker {
     bool non_finite = geometry.non_finite_;
     const std::size_t node_index = scene_.nodes_.size();
     bool added = false;
+    std::size_t bytes = kNodeBytes;
     for (std::size_t i = 0; i < geometry.paths_.size(); ++i) {
       const Geom::Path& source = geometry.paths_[i];
       if (!finite(source)) {
@@ -454,6 +466,13 @@ class Walker {
         ++scene_.skipped_.use_limit_;
         break;
       }
+      const std::size_t curve_bytes = kCurveBytes + kSegmentBytes * source.size_closed();
+      if (options_.max_bytes_ > 0 && bytes_ + bytes + curve_bytes > options_.max_bytes_) {
+        ++scene_.skipped_.use_limit_;  // over the memory budget: left out like past max_curves_
+        ++scene_.memory_cut_;
+        continue;
+      }
+      bytes += curve_bytes;
       Geom::Path path = source * to_root;
       if (!finite(path)) {  // overflow in the transform
         non_finite = true;
@@ -469,6 +488,7 @@ class Walker {
     }
     if (non_finite) ++scene_.skipped_.non_finite_;
     if (!added) return;
+    bytes_ += bytes;
     SceneNode node;
     node.xml_ = frame.node_;
     node.instance_ = frame.instance_ ? frame.instance_ : frame.node_;
@@ -487,6 +507,7 @@ class Walker {
   std::vector<UseLink> chain_;
   std::vector<Frame> stack_;
   std::size_t use_elements_ = 0;
+  std::size_t bytes_ = 0;  ///< estimated memory of the curves and nodes kept
   Scene scene_;
 };
 

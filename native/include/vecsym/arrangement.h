@@ -86,6 +86,9 @@ struct ArrangementOptions {
   /// A group's members are each other's nearest partners by this margin: the partner is nearer
   /// than this fraction of the next candidate (default 0.6).
   double group_margin_ = 0.6;
+  /// Arrangement finding stops at the next class or cluster once this has passed (default: no
+  /// limit); the pipeline sets it from DetectOptions::time_limit_.
+  Deadline deadline_;
 };
 
 /// Arrangements of elements along paths (paper §4.4–4.7). Every tolerance is relative to the

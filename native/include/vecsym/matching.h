@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "vecsym/deadline.h"
 #include "vecsym/geometry.h"
 #include "vecsym/sampling.h"
 
@@ -20,6 +21,12 @@ struct Match {
   double scale_ = 1.0;            ///< s (ratio of signatures; 1 for rigid types)
   bool reversed_ = false;         ///< neighbour order reverses (i+k ↔ j−k)
   bool corner_ = false;           ///< matched as corner features (issue "paper's limits")
+};
+
+/// What match() gave up to stay within MatchOptions::max_matches_.
+struct MatchDegraded {
+  int candidates_ = 0;  ///< max_candidates_ used instead of the option's, or 0 when not lowered
+  bool cut_ = false;    ///< some sources stopped matching at their share of max_matches_
 };
 
 struct MatchOptions {
@@ -46,6 +53,16 @@ struct MatchOptions {
   bool reflection_ = true, rotation_ = true, translation_ = true, scaling_ = true;
   /// Use corners (tangent discontinuities) as features for straight-line art.
   bool corners_ = true;
+  /// Matching stops at the next chunk of sources once this has passed (default: no limit); the
+  /// pipeline sets it from DetectOptions::time_limit_.
+  Deadline deadline_;
+  /// Most matches kept (default 0: no limit); the pipeline sets it from
+  /// DetectOptions::max_memory_mb_. A pilot over a spread of the sources predicts the count; when
+  /// the prediction is over, fewer candidates per sample are examined, and no chunk of sources
+  /// keeps more than its share (twice the even share).
+  std::size_t max_matches_ = 0;
+  /// When set, receives what max_matches_ degraded (default: none).
+  MatchDegraded* degraded_ = nullptr;
 };
 
 /// Find all valid matches (paper §4.3). Deterministic for a given seed.

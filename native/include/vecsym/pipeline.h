@@ -35,6 +35,11 @@ struct DetectOptions {
   /// stops after the step it is in, keeps what it found and records where it stopped
   /// (Detection::stopped_at_). Generous, so that normal drawings never reach it (issue 8).
   double time_limit_ = 30.0;
+  /// Memory budget of one detection in MiB (default 2048; 0: none). Each heavy stage estimates its
+  /// memory from its counts before allocating (memory_budget.h) and, where it would pass its share,
+  /// degrades: fewer curves, a sparser sample spacing, fewer candidates and matches per sample.
+  /// Detection::degraded_ says what.
+  std::size_t max_memory_mb_ = 2048;
 };
 
 struct Detection {
@@ -49,6 +54,11 @@ struct Detection {
   std::map<std::string, double> timing_ms_;
   /// The stage that the time limit cut short ("" when detection ran to the end).
   std::string stopped_at_;
+  /// What the memory budget degraded, one entry each, e.g. "sample-spacing 0.01→0.023" (empty when
+  /// nothing was).
+  std::vector<std::string> degraded_;
+  /// The time limit detection ran under; writers that take long (tagging) stop at it too.
+  Deadline deadline_;
 };
 
 Detection detect(const Document& document, const DetectOptions& options = {});

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "vecsym/deadline.h"
 #include "vecsym/geometry.h"
 #include "vecsym/scene.h"
 
@@ -48,6 +49,8 @@ struct Samples {
   std::vector<SampleRun> runs_;
   double spacing_ = 0.0;             ///< d_s actually used, user units
   SceneScale scale_;                 ///< scene size the fractions refer to
+  /// The spacing SampleOptions::max_bytes_ widened into spacing_ (user units); 0 when it did not.
+  double unbudgeted_spacing_ = 0.0;
 
   std::size_t size() const { return x_.size(); }
   Point point(std::size_t i) const { return {x_[i], y_[i]}; }
@@ -141,6 +144,13 @@ struct SampleOptions {
   double corner_angle_ = 10.0;
   /// Upper bound on the number of samples (default 4,000,000); spacing grows to respect it.
   std::size_t max_samples_ = 4'000'000;
+  /// Sampling stops at the next chunk of curves once this has passed (default: no limit); the
+  /// pipeline sets it from DetectOptions::time_limit_.
+  Deadline deadline_;
+  /// Most memory the samples may take, in bytes (default 0: no limit); the pipeline sets it from
+  /// DetectOptions::max_memory_mb_. Like max_samples_, the spacing grows to stay below
+  /// (Samples::unbudgeted_spacing_ then keeps the spacing it grew from).
+  std::size_t max_bytes_ = 0;
 };
 
 /// Place samples at equal arc length along every curve of the scene (paper §4.1–4.2).

@@ -11,6 +11,7 @@
 #include <2geom/pathvector.h>
 #include <pugixml.hpp>
 
+#include "vecsym/deadline.h"
 #include "vecsym/document.h"
 #include "vecsym/geometry.h"
 
@@ -59,6 +60,13 @@ struct ScanOptions {
   /// `<use>` chains that multiply (10 uses of 10 uses of …) even when they draw nothing; once
   /// reached, further `<use>` references are cut and counted in use_limit_.
   std::size_t max_use_elements_ = 1'000'000;
+  /// Scanning stops at the next element once this has passed (default: no limit); the pipeline
+  /// sets it from DetectOptions::time_limit_.
+  Deadline deadline_;
+  /// Most memory the scene's curves and nodes may take, estimated from their segments, in bytes
+  /// (default 0: no limit); the pipeline sets it from DetectOptions::max_memory_mb_. Curves past
+  /// it are ignored and counted in use_limit_ and Scene::memory_cut_.
+  std::size_t max_bytes_ = 0;
 };
 
 struct Scene {
@@ -68,6 +76,8 @@ struct Scene {
   double size_ = 0.0;                              ///< diagonal of bbox_ (report: scene_size)
   std::optional<std::array<double, 4>> viewbox_;   ///< root viewBox [x, y, w, h]
   SkipCounts skipped_;
+  /// Curves left out to stay within ScanOptions::max_bytes_ (0: none).
+  std::size_t memory_cut_ = 0;
   /// The document scanned. SceneNode::xml_/instance_ point into it; holding it here keeps them
   /// valid for as long as the Scene lives (Document copies share the parsed tree). Last member, so
   /// that aggregate initialisation of the fields above keeps working.
