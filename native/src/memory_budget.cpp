@@ -41,4 +41,15 @@ void note_degraded(Detection& d, const DetectOptions& options, const MatchDegrad
   if (matching.cut_) d.degraded_.push_back("matches cut at " + std::to_string(d.matches_.size()));
 }
 
+void fit_gap_bridging(Detection& d, DetectOptions& limited) {
+  const std::size_t budget = limited.max_memory_mb_ << 20;
+  if (budget == 0 || !limited.element_.bridge_gaps_) return;
+  std::size_t held = d.scene_.nodes_.size() * kNodeBytes + d.samples_.size() * kBytesPerSample +
+                     d.matches_.size() * kBytesPerMatch;
+  for (const SceneCurve& curve : d.scene_.curves_) held += kCurveBytes + kSegmentBytes * curve.path_.size_closed();
+  if (2 * held <= budget / 4 * 3) return;
+  limited.element_.bridge_gaps_ = false;
+  d.degraded_.push_back("bridge-gaps true→false");
+}
+
 }  // namespace vecsym

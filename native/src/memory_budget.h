@@ -10,6 +10,13 @@
 
 namespace vecsym {
 
+/// Estimated memory of one scene curve and of each of its segments (lib2geom keeps every
+/// segment as its own heap object with heap-held coefficients), and of one scene node, in bytes.
+/// Peak RSS over curves scanned on rows of leaves (cubic segments) is ~800 bytes a curve.
+constexpr std::size_t kCurveBytes = 400;
+constexpr std::size_t kSegmentBytes = 160;
+constexpr std::size_t kNodeBytes = 200;
+
 /// Estimated bytes per sample while matching: the sample arrays (109 bytes) twice while the
 /// chunks are joined, the matcher's per-sample tables and signature indices, and the spatial
 /// index of the later stages. Rounded up from peak RSS over samples on long rows of leaves.
@@ -47,5 +54,11 @@ void share_memory(DetectOptions& options);
 /// Appends to d.degraded_ what the budget degraded in scanning, sampling and matching (`options`:
 /// the options as given; `matching`: what match() reported).
 void note_degraded(Detection& d, const DetectOptions& options, const MatchDegraded& matching);
+
+/// Under a budget, after matching: the elements stage bridges gaps by scanning, sampling and
+/// matching the bridged scene again (gaps.h), which holds the scene, samples and matches a second
+/// time. When twice what d holds would pass three quarters of the budget, bridging is turned off
+/// in `limited` for the rest of the run, and d.degraded_ says so.
+void fit_gap_bridging(Detection& d, DetectOptions& limited);
 
 }  // namespace vecsym

@@ -78,6 +78,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
     clock.lap("match");
   }
   note_degraded(d, options, match_degraded);
+  fit_gap_bridging(d, limited);
   // Symmetries and elements both read only the samples and matches (elements come from the
   // matches alone, §4.4), and nothing after elements reads the symmetries: with two threads,
   // symmetry detection runs beside elements, arrangements and un-warping, so that each fills
@@ -88,7 +89,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     // Patches grown onto one piece of an outline cut by short gaps try the others (§5, §6).
     d.symmetries_ = detect_symmetries(d.scene_, d.samples_, d.matches_, limited.symmetry_, threads,
-                                      bridged_curves(d.samples_, gap_bridges(d.samples_, options.element_)));
+                                      bridged_curves(d.samples_, gap_bridges(d.samples_, limited.element_)));
     symmetry_cut = deadline.expired();  // cut short inside the stage
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   };

@@ -11,6 +11,7 @@
 #include <2geom/bezier-curve.h>
 #include <2geom/elliptical-arc.h>
 
+#include "memory_budget.h"
 #include "svg_shapes.h"
 #include "svg_style.h"
 #include "svg_values.h"
@@ -26,12 +27,6 @@ using svg::ViewportSize;
 
 /// Elements visited between two looks at the deadline (a look costs a clock read).
 constexpr std::size_t kDeadlineStride = 256;
-/// Estimated memory of one scene curve and of each of its segments (lib2geom keeps every
-/// segment as its own heap object with heap-held coefficients), and of one scene node, in bytes.
-/// Measured on leaves of cubic segments: peak RSS over curves scanned, rounded up.
-constexpr std::size_t kCurveBytes = 400;
-constexpr std::size_t kSegmentBytes = 160;
-constexpr std::size_t kNodeBytes = 200;
 
 /// Next element after `node` in document order inside the subtree of `stop`, without recursion.
 pugi::xml_node next_preorder(pugi::xml_node node, pugi::xml_node stop) {
