@@ -405,11 +405,16 @@ TEST_CASE("bad input: 400,000 copies of one leaf in a row end within --time-limi
   CHECK((doc.contains("stopped_at") || doc.contains("degraded")));
 }
 
-// Limit: --max-input-mb (default 256 MiB): ten times that row (4,000,000 leaves, 380 MB) is the
-// clear error, read no further than the limit.
+// Limit: --max-input-mb (default 256 MiB): ten times that row (4,000,000 leaves, 380 MB; the
+// leaves of the 400,000 repeated, ids and all, which is quicker to generate) is the clear error,
+// read no further than the limit.
 TEST_CASE("bad input: a flat row ten times larger is refused at --max-input-mb") {
   if (kSanitized) return;
-  const fs::path in = write_file("leaf_row_x10.svg", vecsym::testing::leaf_row(4'000'000));
+  const std::string row = vecsym::testing::leaf_row(400'000);
+  const std::size_t begin = row.find('\n') + 1, end = row.rfind("</svg>");
+  std::string doc = row.substr(0, end);
+  for (int k = 1; k < 10; ++k) doc.append(row, begin, end - begin);
+  const fs::path in = write_file("leaf_row_x10.svg", doc + "</svg>\n");
   Run r = run({"detect", in.string()}, kBigSeconds, "/dev/null", kFourGiB);
   require_error(r, "cannot read document: document is larger than the limit of 268435456 bytes");
   CHECK(r.peak_rss_kb_ <= kMaxRssKiB);

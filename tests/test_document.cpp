@@ -112,13 +112,18 @@ TEST_CASE("UTF-16 with a BOM loads") {
   CHECK(std::string(loaded->root().first_child().attribute("d").value()) == "M0 0 L 5 5");
 }
 
-TEST_CASE("non-UTF-8 bytes do not crash and are kept") {
-  const std::string doc =
+TEST_CASE("bytes that are not UTF-8 are an error naming the offset, unless the encoding is declared") {
+  const std::string body =
       "<svg xmlns='http://www.w3.org/2000/svg'><title>caf\xE9 \xFF\xFE\x80</title>"
       "<path id='p\xC3' d='M0 0 L 1 1'/></svg>";
-  auto loaded = load_document(doc);
-  REQUIRE(loaded.ok());
-  CHECK(scan(*loaded).curves_.size() == 1);
+  const Error e = load_error(body);
+  CHECK(e.message_.rfind("invalid UTF-8 at byte offset 50:", 0) == 0);
+  CHECK(e.line_ == 1);
+  auto latin1 = load_document("<?xml version='1.0' encoding='ISO-8859-1'?>" + body);
+  REQUIRE(latin1.ok());
+  CHECK(std::string(latin1->root().child("title").text().get()) == "caf\xC3\xA9 \xC3\xBF\xC3\xBE\xC2\x80");
+  CHECK(scan(*latin1).curves_.size() == 1);
+  CHECK(load_document("<svg xmlns='http://www.w3.org/2000/svg'><title>caf\xC3\xA9 \xE2\x9C\x93 \xF0\x9F\x8D\x83</title></svg>").ok());
 }
 
 TEST_CASE("a billion-laughs DOCTYPE stays harmless") {

@@ -78,7 +78,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
     clock.lap("match");
   }
   note_degraded(d, options, match_degraded);
-  fit_gap_bridging(d, limited);
+  if (!deadline.expired()) fit_gap_bridging(d, limited);
   // Symmetries and elements both read only the samples and matches (elements come from the
   // matches alone, §4.4), and nothing after elements reads the symmetries: with two threads,
   // symmetry detection runs beside elements, arrangements and un-warping, so that each fills
