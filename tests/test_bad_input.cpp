@@ -448,6 +448,25 @@ TEST_CASE("bad input: a huge <symbol> referenced once") {
   CHECK(doc["curves"].get<std::size_t>() > 0);
 }
 
+// Limit: --max-memory-mb. Without a budget (0) the 10^9 bomb runs out of a 512 MiB address space:
+// one line, nothing on stdout, exit 1, no signal. A budget of 256 MiB keeps it within 1 GiB.
+TEST_CASE("bad input: memory that runs out is one line and exit 1; a smaller budget fits") {
+  if (kSanitized) return;
+  const fs::path in = write_file("use_bomb_memory.svg", vecsym::testing::use_fan_out({10, 10, 10, 10, 10, 10, 10, 10, 10}));
+  Run r = run({"detect", "--max-memory-mb=0", "--time-limit=30", in.string()}, kBigSeconds, "/dev/null",
+              vecsym::testing::ProcessLimits{std::size_t{512} << 20});
+  INFO("stderr: " << r.err_ << " (" << r.seconds_ << " s)");
+  CHECK(r.signal_ == 0);
+  CHECK(r.code_ == 1);
+  CHECK(r.out_.empty());
+  CHECK(r.err_.rfind("vecsym: out of memory", 0) == 0);
+  CHECK(vecsym::testing::count_lines(r.err_) == 1);
+  Run fits = run({"detect", "--max-memory-mb=256", "--time-limit=10", "--format=json", in.string()}, kBigSeconds,
+                 "/dev/null", vecsym::testing::ProcessLimits{std::size_t{1} << 30});
+  const nlohmann::json report = require_report(fits);
+  CHECK(report["document"]["degraded"].size() >= 1);
+}
+
 // Limits: --max-use-elements, --max-use-depth and --max-curves, each one under and one over
 // (small limits, so that this runs in the sanitizer build as well).
 TEST_CASE("bad input: <use> fan-out, <use> chains and curves just under and just over each limit") {

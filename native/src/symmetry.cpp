@@ -357,10 +357,13 @@ class Detector {
   }
 
   /// Grow patches from the seeds under T (Mitra et al. 2006): walk along each seed's run in both
-  /// directions while samples map onto samples; stop after two misses in a row.
-  void grow(const Affine& t, double tolerance, const std::vector<std::uint32_t>& seeds,
+  /// directions while samples map onto samples; stop after two misses in a row. False when the
+  /// deadline passed first (looked at every kDeadlineSeeds seeds: one mode of a million repeated
+  /// leaves has a million seeds); the patches are then partial and the mode is dropped.
+  bool grow(const Affine& t, double tolerance, const std::vector<std::uint32_t>& seeds,
             std::vector<std::uint32_t>& a, std::vector<std::uint32_t>& b, std::vector<Point>& foot,
             Marks& marks) const {
+    constexpr std::size_t kDeadlineSeeds = 1024;
     a.clear();
     b.clear();
     foot.clear();
@@ -376,7 +379,9 @@ class Detector {
       foot.push_back(f);
       return true;
     };
-    for (std::uint32_t seed : seeds) {
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      if (k % kDeadlineSeeds == kDeadlineSeeds - 1 && o_.deadline_.expired()) return false;
+      const std::uint32_t seed = seeds[k];
       if (mark[seed] == generation) continue;
       mark[seed] = generation;
       if (!visit(seed)) continue;
@@ -410,6 +415,7 @@ class Detector {
           visit(i);
         }
       }
+    return true;
   }
 
   /// Refit T of the candidate's type to the patch correspondences (sample a_k ↦ foot point on
@@ -478,11 +484,10 @@ class Detector {
     for (double tol = eps_ / 3; tol > tight_; tol /= 3) schedule.push_back(tol);
     schedule.push_back(tight_);
     for (double tol : schedule) {
-      grow(t, tol, c.seeds_, a, b, foot, marks);
-      if (a.size() < 3) return false;
+      if (!grow(t, tol, c.seeds_, a, b, foot, marks) || a.size() < 3) return false;
       t = refit(type, a, b, foot, t);
     }
-    grow(t, tight_, c.seeds_, a, b, foot, marks);
+    if (!grow(t, tight_, c.seeds_, a, b, foot, marks)) return false;
     c.transform_ = t;
     c.params_ = params_of(type, t, ref_);
     if (trivial(c.params_)) return false;
