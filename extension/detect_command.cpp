@@ -1,5 +1,6 @@
 // `vecsym detect`: find symmetries, elements and arrangements; write the tagged SVG or the JSON
 // report (shared/contract/REPORT.md).
+#include <algorithm>
 #include <memory>
 
 #include "clear.h"
@@ -23,6 +24,9 @@ struct DetectState {
   std::string report_path_;
   bool timing_ = false;
 };
+
+/// Seconds tagging may take after a time-limited detection (TagOptions::deadline_).
+double tag_seconds(double time_limit) { return std::clamp(0.1 * time_limit, 1.0, 5.0); }
 
 std::string summary(const Detection& d, const TagSummary& t, bool svg) {
   std::string s = "vecsym: " + std::to_string(d.elements_.elements_.size()) + " elements in " +
@@ -59,7 +63,7 @@ Expected<CommandResult> run_detect(const DetectState& state, const std::string& 
   TagSummary tagged;
   if (svg) {
     TagOptions tag = state.tag_;
-    tag.deadline_ = detection.deadline_;  // a run ends within --time-limit plus the writing
+    if (detection.deadline_.limited()) tag.deadline_ = Deadline::after(tag_seconds(options.time_limit_));
     tagged = tag_document(document.xml_mutable(), detection, tag);
     // Untouched documents go back byte for byte.
     result.stdout_ = (cleared.changed_ || tagged.changed_) ? serialize_document(document.xml()) : input;

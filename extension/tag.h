@@ -17,9 +17,11 @@ struct TagOptions {
   /// Draw the "vecsym detections" layer (default on).
   bool overlay_ = true;
   OverlayOptions overlay_options_;
-  /// Tagging stops at the next element group, arrangement or overlay item once this has passed
-  /// (default: no limit); detect sets it from Detection::deadline_, so that a run ends within
-  /// --time-limit plus the time to write what it has. What is tagged by then stays valid.
+  /// Tagging stops at the next element group or arrangement, and draws no overlay, once this has
+  /// passed (default: no limit). Under a time limit detect gives tagging a tenth of it (at least
+  /// 1 s, at most 5 s) after detection, so that what detection found by its limit is written
+  /// while a run still ends within --time-limit plus the time to write. What is tagged by then
+  /// stays valid.
   Deadline deadline_;
 };
 

@@ -358,11 +358,12 @@ TEST_CASE("bad input: a detection that reaches --time-limit stops early and says
 // --- Bounded in time and memory: --time-limit and --max-memory-mb (default 2048 MiB). ---
 // The heavy cases run each child under a 4 GiB address-space limit (RLIMIT_AS): memory the
 // budget does not hold shows here as an "out of memory" line (exit 1) or a signal, never as a
-// machine that swaps. They pass --time-limit=10: the default 30 s would only keep CI waiting
-// longer for the same check, that a run ends within the limit plus the time to write what it
-// has (5 s allowed), at no more than 2 GiB peak RSS. They are skipped in the sanitizer build
-// (kSanitized): ASan reserves terabytes of address space, and time and memory there are several
-// times a release build's, so neither bound would mean anything.
+// machine that swaps. They pass --time-limit=10 (5 for the neighbours of the two reported
+// cases): the default 30 s would only keep CI waiting longer for the same check, that a run ends
+// within the limit plus the time to write what it has (5 s allowed), at no more than 2 GiB peak
+// RSS. They are skipped in the sanitizer build (kSanitized): ASan reserves terabytes of address
+// space, and time and memory there are several times a release build's, so neither bound would
+// mean anything. Together they take about a minute in a release build.
 
 namespace {
 
@@ -371,20 +372,20 @@ constexpr double kWriteSeconds = 5;
 constexpr long kMaxRssKiB = 2L << 20;
 const vecsym::testing::ProcessLimits kFourGiB{std::size_t{4} << 30};
 
-/// detect with --time-limit=10 and the JSON report beside the tagged SVG, under 4 GiB; checks the
-/// bounds and that the output loads, and returns the report's document object.
-nlohmann::json require_bounded(const fs::path& in, const std::vector<std::string>& extra = {}) {
+/// detect with --time-limit=`limit` and the JSON report beside the tagged SVG, under 4 GiB; checks the bounds and that the output loads,
+/// and returns the report's document object.
+nlohmann::json require_bounded(const fs::path& in, double limit = kLimitSeconds) {
   const fs::path report = scratch() / (in.filename().string() + ".json");
-  std::vector<std::string> args{"detect", "--time-limit=10", "--report=" + report.string()};
-  args.insert(args.end(), extra.begin(), extra.end());
-  args.push_back(in.string());
+  std::ostringstream time_limit;
+  time_limit << "--time-limit=" << limit;
+  const std::vector<std::string> args{"detect", time_limit.str(), "--report=" + report.string(), in.string()};
   Run r = run(args, kBigSeconds, "/dev/null", kFourGiB);
   INFO("stderr: " << r.err_.substr(0, 500) << " (" << r.seconds_ << " s, " << r.peak_rss_kb_ / 1024 << " MiB)");
   CHECK(r.signal_ == 0);
   REQUIRE_FALSE(r.timed_out_);
   REQUIRE(r.code_ == 0);
   CHECK(r.err_.empty());
-  CHECK(r.seconds_ <= kLimitSeconds + kWriteSeconds);
+  CHECK(r.seconds_ <= limit + kWriteSeconds);
   CHECK(r.peak_rss_kb_ <= kMaxRssKiB);
   CHECK(static_cast<bool>(vecsym::load_document(r.out_)));
   nlohmann::json parsed = nlohmann::json::parse(read_file(report), nullptr, false);
@@ -405,16 +406,20 @@ TEST_CASE("bad input: 400,000 copies of one leaf in a row end within --time-limi
   CHECK((doc.contains("stopped_at") || doc.contains("degraded")));
 }
 
-// Limit: --max-input-mb (default 256 MiB): ten times that row (4,000,000 leaves, 380 MB; the
+// Limit: --max-input-mb (default 256 MiB): ten times that row (4,000,000 leaves, 490 MB; the
 // leaves of the 400,000 repeated, ids and all, which is quicker to generate) is the clear error,
 // read no further than the limit.
 TEST_CASE("bad input: a flat row ten times larger is refused at --max-input-mb") {
   if (kSanitized) return;
   const std::string row = vecsym::testing::leaf_row(400'000);
   const std::size_t begin = row.find('\n') + 1, end = row.rfind("</svg>");
-  std::string doc = row.substr(0, end);
-  for (int k = 1; k < 10; ++k) doc.append(row, begin, end - begin);
-  const fs::path in = write_file("leaf_row_x10.svg", doc + "</svg>\n");
+  const fs::path in = scratch() / "leaf_row_x10.svg";
+  {
+    std::ofstream out(in, std::ios::binary);
+    out.write(row.data(), std::streamsize(end));
+    for (int k = 1; k < 10; ++k) out.write(row.data() + begin, std::streamsize(end - begin));
+    out << "</svg>\n";
+  }
   Run r = run({"detect", in.string()}, kBigSeconds, "/dev/null", kFourGiB);
   require_error(r, "cannot read document: document is larger than the limit of 268435456 bytes");
   CHECK(r.peak_rss_kb_ <= kMaxRssKiB);
@@ -435,7 +440,7 @@ TEST_CASE("bad input: <use> fan-out to 400,000 leaves just under --max-use-eleme
     CHECK(doc["skipped"]["use_limit"].get<int>() > 0);
   // 10^9 copies at the default limits: cut at 1,000,000 elements, counted, bounded as well.
   const nlohmann::json bomb =
-      require_bounded(write_file("use_bomb_default.svg", vecsym::testing::use_fan_out({10, 10, 10, 10, 10, 10, 10, 10, 10})));
+      require_bounded(write_file("use_bomb_default.svg", vecsym::testing::use_fan_out({10, 10, 10, 10, 10, 10, 10, 10, 10})), 5);
   CHECK(bomb["skipped"]["use_limit"].get<int>() >= 1);
 }
 
@@ -443,7 +448,7 @@ TEST_CASE("bad input: <use> fan-out to 400,000 leaves just under --max-use-eleme
 // (200,001 instanced elements) is an ordinary big drawing.
 TEST_CASE("bad input: a huge <symbol> referenced once") {
   if (kSanitized) return;
-  const nlohmann::json doc = require_bounded(write_file("huge_symbol.svg", vecsym::testing::huge_symbol(200'000)));
+  const nlohmann::json doc = require_bounded(write_file("huge_symbol.svg", vecsym::testing::huge_symbol(200'000)), 5);
   CHECK(doc["skipped"]["use_limit"].get<int>() == 0);
   CHECK(doc["curves"].get<std::size_t>() > 0);
 }
@@ -461,7 +466,7 @@ TEST_CASE("bad input: memory that runs out is one line and exit 1; a smaller bud
   CHECK(r.out_.empty());
   CHECK(r.err_.rfind("vecsym: out of memory", 0) == 0);
   CHECK(vecsym::testing::count_lines(r.err_) == 1);
-  Run fits = run({"detect", "--max-memory-mb=256", "--time-limit=10", "--format=json", in.string()}, kBigSeconds,
+  Run fits = run({"detect", "--max-memory-mb=256", "--time-limit=5", "--format=json", in.string()}, kBigSeconds,
                  "/dev/null", vecsym::testing::ProcessLimits{std::size_t{1} << 30});
   const nlohmann::json report = require_report(fits);
   CHECK(report["document"]["degraded"].size() >= 1);

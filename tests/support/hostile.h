@@ -8,7 +8,7 @@
 namespace vecsym::testing {
 
 /// A flat `<svg>` of `leaves` copies of one leaf in a row, each a `<path>` with its own
-/// translate and id (about 95 bytes a leaf: 400,000 leaves are 38 MB).
+/// translate and id (about 123 bytes a leaf: 400,000 leaves are 49 MB).
 std::string leaf_row(std::size_t leaves);
 
 /// `<use>` fan-out: a leaf in `<defs>`, then one group per entry of `fans`, each group holding
