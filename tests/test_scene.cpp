@@ -822,7 +822,9 @@ TEST_CASE("mutated documents never crash load or scan") {
         case 0: doc[at] = kInteresting[next() % kInteresting.size()]; break;
         case 1: doc.erase(at, 1 + next() % 8); break;
         case 2: doc.insert(at, doc.substr(next() % doc.size(), 1 + next() % 40)); break;
-        case 3: doc[at] = static_cast<char>(next() & 0xFF); break;
+        // Any printable ASCII byte: bytes that are not UTF-8 are refused at load (test_document
+        // covers that) and would keep the mutated documents from reaching scan.
+        case 3: doc[at] = static_cast<char>(0x20 + next() % 0x5F); break;
       }
     }
     if (next() % 10 == 0) doc.resize(next() % (doc.size() + 1));

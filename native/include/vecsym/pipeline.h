@@ -31,9 +31,10 @@ struct DetectOptions {
   /// Worker threads for independent work (matching sources, transformation spaces, un-warped
   /// paths); 0 (default): the hardware concurrency, at most 2. Results do not depend on it.
   int threads_ = 0;
-  /// Wall-clock limit of one detection in seconds (default 30; 0: none). When it passes, detection
-  /// stops after the step it is in, keeps what it found and records where it stopped
-  /// (Detection::stopped_at_). Generous, so that normal drawings never reach it (issue 8).
+  /// Wall-clock limit of one detection in seconds (default 30; 0: none). When it passes, the stage
+  /// running stops at its next look at it (every stage looks every few hundred items at most),
+  /// detection keeps what it found and records where it stopped (Detection::stopped_at_).
+  /// Generous, so that normal drawings never reach it (issue 8).
   double time_limit_ = 30.0;
   /// Memory budget of one detection in MiB (default 2048; 0: none). Each heavy stage estimates its
   /// memory from its counts before allocating (memory_budget.h) and, where it would pass its share,
@@ -52,7 +53,8 @@ struct Detection {
   /// Wall time per stage in milliseconds ("scan", "sample", "match", "symmetry", "elements",
   /// "arrangements", "total").
   std::map<std::string, double> timing_ms_;
-  /// The stage that the time limit cut short ("" when detection ran to the end).
+  /// The stage that the time limit cut short: "scan", "sample", "match", "symmetry", "elements",
+  /// "arrangements" or "unwarp" ("" when detection ran to the end).
   std::string stopped_at_;
   /// What the memory budget degraded, one entry each, e.g. "sample-spacing 0.01→0.023" (empty when
   /// nothing was).
