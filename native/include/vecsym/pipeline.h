@@ -34,7 +34,7 @@ struct DetectOptions {
   /// Wall-clock limit of one detection in seconds (default 30; 0: none). When it passes, the stage
   /// running stops at its next look at it (every stage looks every few hundred items at most),
   /// detection keeps what it found and records where it stopped (Detection::stopped_at_).
-  /// Generous, so that normal drawings never reach it (issue 8).
+  /// Generous, so that normal drawings never reach it.
   double time_limit_ = 30.0;
   /// Memory budget of one detection in MiB (default 2048; 0: none). Each heavy stage estimates its
   /// memory from its counts before allocating (memory_budget.h) and, where it would pass its share,
