@@ -455,7 +455,7 @@ TEST_CASE("bad input: a huge <symbol> referenced once") {
 
 // Limit: --max-memory-mb. Without a budget (0) the 10^9 bomb runs out of a 512 MiB address space:
 // one line, nothing on stdout, exit 1, no signal. A budget of 256 MiB keeps it within 1 GiB.
-TEST_CASE("bad input: memory that runs out is one line and exit 1; a smaller budget fits") {
+TEST_CASE("bad input: memory that runs out is one line and exit 1, and a smaller budget fits") {
   if (kSanitized) return;
   const fs::path in = write_file("use_bomb_memory.svg", vecsym::testing::use_fan_out({10, 10, 10, 10, 10, 10, 10, 10, 10}));
   Run r = run({"detect", "--max-memory-mb=0", "--time-limit=30", in.string()}, kBigSeconds, "/dev/null",
