@@ -24,6 +24,8 @@ constexpr double kBigSeconds = 540;
 /// alone reserves terabytes), and time and memory are several times those of a release build.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+constexpr bool kSanitized = __has_feature(address_sanitizer);
 #else
 constexpr bool kSanitized = false;
 #endif
