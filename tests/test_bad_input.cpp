@@ -210,9 +210,9 @@ TEST_CASE("bad input: scale(0) and singular matrices") {
 
 // Limit: --max-samples (default 4,000,000) bounds the samples along smooth curves; parsing,
 // scanning and sampling are linear in the segment count (~35 s on a loaded 2-core machine).
-// Known limit, not covered here: every corner carries a sample regardless of --max-samples, and
-// matching does max-candidates refinements per sample, so 1,000,000 equal corners (a zigzag) take
-// many minutes.
+// Every corner carries a sample regardless of --max-samples, so 1,000,000 equal corners (a zigzag)
+// are 1,000,000 samples; --time-limit and the match budget bound them (10.6 s at 470 MB peak RSS
+// with --time-limit=10: max-candidates 64→1, stopped in matching). Not covered here.
 TEST_CASE("bad input: a path of 1,000,000 segments") {
   std::string d = "M 1000 0";
   d.reserve(24'000'000);
@@ -272,9 +272,8 @@ TEST_CASE("bad input: <use> cycles and self-references") {
 }
 
 // Limit: --max-use-elements (default 1,000,000 instantiated elements) and --max-use-depth
-// (default 32): 10 levels of 10 uses each would be 10^9 copies. Known limit: at the default,
-// a million overlapping copies are bounded in memory but detection on them takes many minutes
-// (there is no time budget option yet), so the test runs with small limits.
+// (default 32): 10 levels of 10 uses each would be 10^9 copies. Small limits keep this quick; at
+// the default limits the same fan-out is bounded by --time-limit and --max-memory-mb (below).
 TEST_CASE("bad input: <use> chains that multiply into millions of copies are bounded") {
   std::string doc = "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
                     "viewBox=\"0 0 100 100\"><defs><path id=\"g0\" d=\"M 0 0 L 1 0 L 0.5 1 Z\"/>";
