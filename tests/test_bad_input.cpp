@@ -1,4 +1,4 @@
-// The catalogue of hostile input (issue 8), run through the executable the way Inkscape and
+// The catalogue of hostile input, run through the executable the way Inkscape and
 // shell users run it. Each case expects one of two behaviours:
 //   a clear error: exactly one line on stderr starting "vecsym: ", nothing on stdout, exit 2;
 //   correct handling: exit 0, empty stderr, output that loads again, and (for detect) a

@@ -1,5 +1,5 @@
 /// Bytes ─► Document: pugixml parsing with the flags that make the document round-trip, and
-/// errors with line and column (issue 2 "Bad input").
+/// errors with line and column.
 #include <string>
 
 #include "vecsym/document.h"

@@ -120,7 +120,7 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"merge-tolerance", "Eq. 5 threshold, fraction of the spacing", &o.arrangement_.merge_tolerance_});
   v(OptionInfo{"mirrored", "find mirrored pairs along paths (paper §4.5)", &o.arrangement_.mirrored_});
   v(OptionInfo{"scaled", "find elements scaled along paths (paper §4.6)", &o.arrangement_.scaling_});
-  // Past the paper's limits (§4.5 future work, §6; issue 5).
+  // Past the paper's limits (§4.5 future work, §6).
   v(OptionInfo{"offset-paths", "find arrangements whose centroids lie off their path, e.g. T shapes (paper §6)",
                &o.arrangement_.offset_paths_});
   v(OptionInfo{"min-path-offset", "smallest path offset used, fraction of the element's bounding-box diagonal",

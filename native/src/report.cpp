@@ -1,4 +1,4 @@
-// Detection ─► JSON report, per shared/contract/REPORT.md.
+// Detection ─► JSON report, (docs/report-format.md).
 #include "vecsym/report.h"
 
 #include <algorithm>
@@ -17,7 +17,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-/// Numbers in the report are rounded to 1e-6 and never NaN, Inf or -0 (REPORT.md conventions).
+/// Numbers in the report are rounded to 1e-6 and never NaN, Inf or -0 (docs/report-format.md "Conventions").
 double clean(double v) {
   if (!std::isfinite(v)) return 0.0;
   double r = std::round(v * 1e6) / 1e6;

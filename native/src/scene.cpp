@@ -1,6 +1,6 @@
-/// Document ─► Scene (DESIGN.md pipeline; issue 2 "Reading the document"). An iterative walk of
+/// Document ─► Scene (docs/design.md "Pipeline"). An iterative walk of
 /// the rendering tree (SVG 1.1 §14.2 "what is rendered"): transforms compose from the root's user
-/// space down (the root's own viewBox mapping is not applied, contract/REPORT.md), nested
+/// space down (the root's own viewBox mapping is not applied, docs/report-format.md), nested
 /// viewports and `<use>` instances are expanded, and what is not drawn is counted, not analysed.
 #include <cmath>
 #include <string>
@@ -232,7 +232,7 @@ class Walker {
     return nullptr;
   }
 
-  /// vecsym's overlay layer from an earlier run (`vecsym:role="overlay"`, DESIGN.md "SVG written
+  /// vecsym's overlay layer from an earlier run (`vecsym:role="overlay"`, docs/design.md "SVG written
   /// back"), whatever prefix the document binds to urn:vecsym:1.
   bool is_overlay(pugi::xml_node node, int scope) const {
     for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) {
@@ -317,7 +317,7 @@ class Walker {
     Affine local = Affine::identity();
     ViewportSize children = frame.viewport_;
     if (is_root) {
-      children = root_viewport(n);  // the root's viewBox mapping is not applied (REPORT.md)
+      children = root_viewport(n);  // the root's viewBox mapping is not applied (docs/report-format.md)
     } else if (name == "svg" || (name == "symbol" && frame.use_target_)) {
       if (!viewport_transform(frame, local, children)) return;
       if (name == "svg") local = local * parse_transform(n.attribute("transform").value()).value_or(Affine::identity());

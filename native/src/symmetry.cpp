@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 
 #include <Eigen/Dense>
 
@@ -363,9 +364,9 @@ class Detector {
     return false;
   }
 
-  /// A mode whose matches all carry one shape onto one other shape (in the direction of the
-  /// canonical map) is a map between one pair: not reported (SymmetryOptions::pair_symmetries_),
-  /// so not verified either. Shapes stand in for elements here, which are not known yet: a
+  /// A mode whose matches all carry shapes onto other shapes that it does not carry on in turn
+  /// (in the direction of the canonical map: no chain, no swap) maps one motif onto another: not
+  /// reported (SymmetryOptions::pair_symmetries_, name_symmetries), so not verified either. Shapes stand in for elements here, which are not known yet: a
   /// motif drawn as several shapes gives several pairs and is verified, and the naming stage
   /// (name_symmetries) decides. A pair whose matches are fewer than a tenth of the mode's (and
   /// than min_cluster_size_) is noise, not a second pair.
@@ -379,14 +380,17 @@ class Detector {
       ++pairs[{a, b}];
     }
     const int least = std::max(o_.min_cluster_size_, int(members.size() / 10));
-    int significant = 0;
-    bool across = false;
+    std::set<std::size_t> from, to;
     for (const auto& [pair, n] : pairs) {
       if (n < least) continue;
-      ++significant;
-      across = pair.first != pair.second;
+      if (pair.first == pair.second) return false;  // a shape onto itself: verify
+      from.insert(pair.first);
+      to.insert(pair.second);
     }
-    return significant == 1 && across;
+    if (from.empty()) return false;
+    for (std::size_t a : from)
+      if (to.count(a)) return false;  // chains or closes: a structure
+    return true;
   }
 
   bool trivial(const Params& p) const {

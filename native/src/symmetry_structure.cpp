@@ -118,11 +118,16 @@ SymmetryKind kind_of(const Structure& st, const SymmetryOptions& o) {
     from.insert(a);
     to.insert(b);
   }
-  // One element carried onto one other, and no further: a pair map, however much it covers.
-  if (across == 1 && from != to) return SymmetryKind::kPair;
+  // Elements carried onto other elements that it does not carry on in turn: one motif onto one
+  // other (a leaf onto a leaf, or a sprig of leaves and berries onto another sprig), however
+  // much it covers. A structure chains (a row: 1 → 2 → 3, a ring) or closes (a mirror swapping
+  // two wings): some element is both carried and carried onto.
+  if (across > 0) {
+    bool chained = false;
+    for (std::size_t u : from) chained = chained || to.count(u) > 0;
+    if (!chained) return SymmetryKind::kPair;
+  }
   if (st.coverage_ >= o.global_coverage_) return SymmetryKind::kGlobal;
-  // Otherwise two distinct pairs carried consistently, or one pair swapped (the set maps onto
-  // itself), or no pair across elements at all.
   return across == 0 ? SymmetryKind::kIntrinsic : SymmetryKind::kGroup;
 }
 

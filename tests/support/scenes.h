@@ -129,14 +129,14 @@ std::vector<Affine> along(const GuideCurve& c, int count, double start, double s
                           double offset = 0.0, double scale_step = 1.0, bool proportional = false,
                           bool mirror = false);
 
-/// Scoring detected arrangements against the truth, by the rules of issue 3.
+/// Scoring detected arrangements against the truth (arrangement_truth.h).
 struct ArrangementScore {
   int truth_ = 0, recovered_ = 0, false_ = 0;
   double worst_centroid_error_ = 0.0;  ///< fraction of scene size, over matched elements
 };
 ArrangementScore score_arrangements(const GeneratedScene& truth, const Detection& d);
 
-/// Scoring detected symmetries by the rules of issue 2 (axis 3° and 1%, centre 1% + order,
+/// Scoring detected symmetries (axis 3° and 1%, centre 1% + order,
 /// translation 1%, scaling centre 1% and factor 2%). Per type: [truth, found, detected, correct].
 struct SymmetryScore {
   int truth_[4] = {0, 0, 0, 0}, recalled_[4] = {0, 0, 0, 0};

@@ -1,5 +1,5 @@
 #pragma once
-/// A wall-clock limit on one detection (issue 8: never hang). Stages check it between steps and
+/// A wall-clock limit on one detection (never hang). Stages check it between steps and
 /// stop early when it has passed; what they found so far stays valid, and the report says where
 /// detection stopped (`document.stopped_at`). A run that finishes within its limit is unaffected:
 /// the output depends on the input and options only. A run cut short depends on the machine's

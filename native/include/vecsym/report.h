@@ -1,5 +1,5 @@
 #pragma once
-/// Detection ─► JSON report (shared/contract/REPORT.md, validated against report.schema.json).
+/// Detection ─► JSON report (docs/report-format.md, validated against tests/data/contract/report.schema.json).
 #include <string>
 
 #include <nlohmann/json.hpp>

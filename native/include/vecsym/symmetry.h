@@ -56,7 +56,7 @@ struct Symmetry {
 
 struct SymmetryOptions {
   /// Modes not yet verified once this has passed are dropped (default: no limit); the pipeline
-  /// sets it from DetectOptions::time_limit_ (issue 8: never hang).
+  /// sets it from DetectOptions::time_limit_ (never hang).
   Deadline deadline_;
   /// d_ε of the verification (patch growing): a mapped sample must land this close to a sample
   /// of the art, as a fraction of scene size (paper §4.3: 1/100).
