@@ -179,7 +179,14 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
   const std::size_t drawn = options.max_drawn_symmetries_ > 0
                                 ? std::min(d.symmetries_.size(), std::size_t(options.max_drawn_symmetries_))
                                 : d.symmetries_.size();
-  for (std::size_t i = 0; i < drawn; ++i) {
+  // Translations of a periodic pattern are drawn as its lattice, below, not one by one.
+  std::vector<char> in_lattice(d.symmetries_.size(), 0);
+  for (const Pattern& pat : d.patterns_)
+    for (std::size_t k : pat.symmetries_)
+      if (k < in_lattice.size() && d.symmetries_[k].type_ == SymmetryType::kTranslation) in_lattice[k] = 1;
+  for (std::size_t i = 0, shown = 0; i < d.symmetries_.size() && shown < drawn; ++i) {
+    if (in_lattice[i]) continue;
+    ++shown;
     const Symmetry& s = d.symmetries_[i];
     std::string sid = symmetry_id(i);
     std::string data, text, dash, mark;

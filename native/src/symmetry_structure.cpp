@@ -197,9 +197,12 @@ std::vector<Symmetry> name_symmetries(std::vector<Symmetry> syms, const Scene& s
   const double tolerance = 2 * o.distance_tolerance_ * size;
   std::vector<char> keep(syms.size(), 1);
   std::vector<std::size_t> intrinsic_unit(syms.size(), std::size_t(-1));
+  std::vector<std::size_t> self_element(syms.size(), std::size_t(-1));  // an element it maps onto itself
   for (std::size_t k = 0; k < syms.size(); ++k) {
     Symmetry& s = syms[k];
     const Structure st = structure_of(s, samples, units, o);
+    for (const auto& [a, b] : st.pairs_)
+      if (a == b && units.is_element(a) && self_element[k] == std::size_t(-1)) self_element[k] = a;
     s.coverage_ = st.coverage_;
     s.elements_.clear();
     for (const auto& [a, b] : st.pairs_)
@@ -230,7 +233,17 @@ std::vector<Symmetry> name_symmetries(std::vector<Symmetry> syms, const Scene& s
       if (!keep[k] || k == t || s.type_ == SymmetryType::kTranslation || s.type_ == SymmetryType::kScaling ||
           s.kind_ == SymmetryKind::kIntrinsic || s.elements_.empty())
         continue;
-      if (std::includes(row.begin(), row.end(), s.elements_.begin(), s.elements_.end())) keep[k] = 0;
+      if (!std::includes(row.begin(), row.end(), s.elements_.begin(), s.elements_.end())) continue;
+      // A mirror through one heart of a row also swaps its neighbours: what is left of it, once
+      // the row holds the rest, is that element's own symmetry (merged into its class below).
+      if (self_element[k] != std::size_t(-1)) {
+        syms[k].kind_ = SymmetryKind::kIntrinsic;
+        syms[k].elements_ = {self_element[k]};
+        syms[k].coverage_ = units.length(self_element[k]) / std::max(units.total(), 1e-300);
+        intrinsic_unit[k] = self_element[k];
+      } else {
+        keep[k] = 0;
+      }
     }
   }
 
@@ -277,6 +290,37 @@ std::vector<Symmetry> name_symmetries(std::vector<Symmetry> syms, const Scene& s
       if (cls.elements_.size() > 1) syms[k].class_ = long(element.class_);
     }
   }
+  // A class's half turn or mirror that belongs to a larger rotation group of the same class
+  // (about the same point of the prototype) is part of it: a square's half turn is in its D4.
+  for (std::size_t k : representatives) {
+    if (!keep[k] || syms[k].type_ == SymmetryType::kTranslation || syms[k].type_ == SymmetryType::kScaling) continue;
+    const Element& ek = es[intrinsic_unit[k]];
+    const Affine to_proto_k = ek.from_prototype_.inverse();
+    const Element& proto = es[elements.classes_[ek.class_].prototype_];
+    const double near = 0.05 * std::max(0.5 * Geom::L2(proto.bbox_.dimensions()), 1e-9);
+    for (std::size_t r : representatives) {
+      Symmetry& rot = syms[r];
+      if (r == k || !keep[r] || rot.type_ != SymmetryType::kRotation || rot.order_ < 2) continue;
+      const Element& er = es[intrinsic_unit[r]];
+      if (er.class_ != ek.class_) continue;
+      const Point centre = rot.center_ * er.from_prototype_.inverse();
+      bool part = false;
+      if (syms[k].type_ == SymmetryType::kRotation)
+        part = syms[k].order_ >= 2 && rot.order_ % syms[k].order_ == 0 && rot.order_ > syms[k].order_ &&
+               Geom::L2(syms[k].center_ * to_proto_k - centre) < near;
+      else if (rot.dihedral_)
+        part = Geom::L2(syms[k].axis_point_ * to_proto_k - centre) < near ||
+               std::abs(Geom::dot(centre - syms[k].axis_point_ * to_proto_k,
+                                  Geom::rot90(Geom::unit_vector(syms[k].axis_direction_ * to_proto_k.withoutTranslation())))) < near;
+      if (!part) continue;
+      keep[k] = 0;
+      for (std::size_t e : syms[k].elements_) rot.elements_.push_back(e);
+      std::sort(rot.elements_.begin(), rot.elements_.end());
+      rot.elements_.erase(std::unique(rot.elements_.begin(), rot.elements_.end()), rot.elements_.end());
+      break;
+    }
+  }
+
   std::vector<Symmetry> out;
   for (std::size_t k = 0; k < syms.size(); ++k)
     if (keep[k]) {

@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# Regenerates the before/after pictures of Edit and Brush (tests/data/readme/*.png) from the example
-# drawing: bash tests/data/readme/make.sh BUILD/vecsym
+# Regenerates the README's pictures (tests/data/readme/*.png): Detect on the bundled rosette
+# example, Edit and Brush on the leaves example: bash tests/data/readme/make.sh BUILD/vecsym
 set -euo pipefail
 V=$1
 here=$(cd "$(dirname "$0")" && pwd)
 src=$here/../../..
 tmp=$(mktemp -d)
 facts="python3 $src/tests/e2e/svg_facts.py"
+# Detect: the drawing, and the drawing with the overlay (rosette x12, star D7, the hearts' frieze).
+rsvg-convert -b white -w 700 -o "$here/detect_before.png" "$src/tests/data/examples/rosette.svg"
+"$V" detect "$src/tests/data/examples/rosette.svg" > "$tmp/rosette.svg"
+rsvg-convert -b white -w 700 -o "$here/detect_after.png" "$tmp/rosette.svg"
 # Edit: the wreath and the row of drops, spacing × 0.8 and scale 1.08 per step from leaf1 / drop1.
 "$V" detect "$src/tests/data/examples/leaves.svg" > "$tmp/detected.svg"
 "$V" edit --id=leaf1 --id=drop1 --spacing=0.8 --scale=1.08 "$tmp/detected.svg" > "$tmp/edited.svg"
