@@ -413,7 +413,11 @@ TEST_CASE("patterns: Inkscape's P3 examples") {
 // reported). Then the lattice is the clones' (92.2, ±92.2) and the group p4g. Exclude it with
 // "~[slow]" when iterating.
 TEST_CASE("patterns: Inkscape's eastern-motive-P4G example, without the detection time limit", "[slow]") {
+#if defined(__SANITIZE_ADDRESS__)
+  WARN("skipped in the sanitizer build: its detection takes minutes there");  // the release pass runs it
+#else
   if (selected("eastern-motive-P4G.svg")) inkscape_example("eastern-motive-P4G.svg", "wallpaper p4g", 0.0);
+#endif
 }
 
 TEST_CASE("patterns: no translations, no pattern, and a lone pair of copies is no frieze") {
