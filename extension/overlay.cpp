@@ -300,6 +300,7 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
       cell.append_attribute("style").set_value(
           stroke_style(options.symmetry_colour_, w, format_number(3 * w) + "," + format_number(2 * w)).c_str());
       label(cell, "Cell of " + pid);
+      ctx.set(cell, tag::kShows, pid);
     }
     pugi::xml_node t = ctx.add_svg_child(layer, "text", "vecsym-" + pid + "-group");
     t.append_attribute("x").set_value(format_number(o[0] + 4 * w).c_str());
@@ -309,6 +310,7 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
                                            css_colour(options.symmetry_colour_) + ";stroke:none").c_str());
     t.text().set(pat.group_.c_str());
     label(t, "Group of " + pid);
+    ctx.set(t, tag::kShows, pid);
   }
   return items;
 }

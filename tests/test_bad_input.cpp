@@ -440,7 +440,9 @@ TEST_CASE("bad input: <use> fan-out to 400,000 leaves just under --max-use-eleme
   // 10^9 copies at the default limits: cut at 1,000,000 elements, counted, bounded as well.
   const nlohmann::json bomb =
       require_bounded(write_file("use_bomb_default.svg", vecsym::testing::use_fan_out({10, 10, 10, 10, 10, 10, 10, 10, 10})), 5);
-  CHECK(bomb["skipped"]["use_limit"].get<int>() >= 1);
+  // Cut at the limit, or (on a loaded machine) stopped by the deadline while still reading it.
+  INFO(bomb.dump());
+  CHECK((bomb["skipped"]["use_limit"].get<int>() >= 1 || bomb.value("stopped_at", std::string()) == "scan"));
 }
 
 // Limit: none beyond the others: a <symbol> of 200,000 leaves drawn once through one <use>

@@ -336,6 +336,8 @@ class ElementFinder {
         self_maps_.push_back({sets_[std::size_t(oi)], m.transform_});
       return;
     }
+    if (!options_.outline_pieces_ && s_.run_[m.i_] == s_.run_[m.j_] && s_.runs_[s_.run_[m.i_]].closed_)
+      return;  // two pieces of one closed outline: its own symmetry, not two elements
     if (oi >= 0 && oj >= 0) {
       // One rigid and one mirrored correspondence per pair at most; the better fit wins later.
       if (!checked_.insert({std::min(oi, oj), std::max(oi, oj), is_mirrored(m.transform_)}).second) return;

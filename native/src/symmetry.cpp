@@ -19,6 +19,10 @@ namespace vecsym {
 namespace {
 
 constexpr double kDeg = 180.0 / kPi;
+/// Rotation groups up to this order verify every mode about their centre; above it (a star of
+/// 97 spikes: 48 rotation modes, 97 mirror modes) one head implies its multiples and one mirror
+/// the others (Detector::run).
+constexpr int kVerifiedOrders = 12;
 /// Weight of the point-to-point error against the point-to-plane one in refits.
 constexpr double kPointToPoint = 0.05;
 
@@ -148,13 +152,120 @@ class Detector {
     std::vector<char> passed(modes.size(), 0);
     // In chunks of modes, so that one set of marks (a word per sample, cleared by generation)
     // serves many modes: one per mode was a clear of every sample per verification.
-    parallel_for_chunks(modes.size(), 16, threads_, [&](std::size_t, std::size_t begin, std::size_t end) {
-      Marks marks(s_.size());
-      for (std::size_t k = begin; k < end; ++k) {
-        if (o_.deadline_.expired()) return;  // out of time: the modes left are dropped
-        passed[k] = verify(per_type[modes[k].first][modes[k].second], marks);
+    auto verify_all = [&](const std::vector<std::size_t>& which) {
+      parallel_for_chunks(which.size(), 16, threads_, [&](std::size_t, std::size_t begin, std::size_t end) {
+        Marks marks(s_.size());
+        for (std::size_t k = begin; k < end; ++k) {
+          if (o_.deadline_.expired()) return;  // out of time: the modes left are dropped
+          const auto [space, mode] = modes[which[k]];
+          passed[which[k]] = verify(per_type[space][mode], marks);
+        }
+      });
+    };
+    // Shapes of high order (a star of 97 spikes: 48 rotation modes about one centre and 97
+    // mirror axes through it) verify in work of one group, not of every mode: first the
+    // smallest rotation about each centre and everything but rotations and reflections; a head
+    // whose powers close a cyclic group of order n implies the other rotations about its centre
+    // that are multiples of 360/n, and one mirror through that centre verified implies the
+    // others (the group is D_n, name_symmetries reports it once). What is implied is not
+    // verified; what is not implied is, as before.
+    std::vector<std::size_t> first, later;
+    std::vector<long> group_of(modes.size(), -1);  // rotation mode -> its centre's group in heads
+    std::vector<std::size_t> heads;                // per centre: the mode of smallest angle
+    std::vector<Point> centre_of_group;
+    for (std::size_t k = 0; k < modes.size(); ++k) {
+      const SymmetryType type = kTypes[modes[k].first];
+      if (type == SymmetryType::kReflection) continue;
+      if (type != SymmetryType::kRotation) {
+        first.push_back(k);
+        continue;
       }
-    });
+      const Params& p = per_type[modes[k].first][modes[k].second].params_;
+      for (std::size_t g = 0; g < heads.size() && group_of[k] < 0; ++g)
+        if (Geom::L2(centre_of_group[g] - p.center_) < 2 * eps_) group_of[k] = long(g);
+      if (group_of[k] < 0) {
+        group_of[k] = long(heads.size());
+        heads.push_back(k);
+        centre_of_group.push_back(p.center_);
+      } else {
+        std::size_t& h = heads[std::size_t(group_of[k])];
+        if (p.angle_ < per_type[modes[h].first][modes[h].second].params_.angle_) h = k;
+      }
+    }
+    std::vector<char> is_head(modes.size(), 0);
+    for (std::size_t h : heads) is_head[h] = 1;
+    for (std::size_t h : heads) first.push_back(h);
+    std::sort(first.begin(), first.end());
+    verify_all(first);
+    // Verified heads of a cyclic order: their centres and orders.
+    std::vector<std::pair<Point, int>> cyclic;
+    for (std::size_t h : heads) {
+      if (!passed[h]) continue;
+      Candidate& c = per_type[modes[h].first][modes[h].second];
+      const int n = cyclic_order(c.params_.center_, c.params_.angle_, sorted(c.a_));
+      if (n <= kVerifiedOrders) continue;  // few multiples: each is verified, as any mode
+      cyclic.push_back({c.params_.center_, n});
+      // The multiples are not verified: the head's patch is grown on around the whole orbit
+      // instead (seeded by its images, until it stops growing), so that its support is the
+      // ring's, as the multiples' patches would have made it.
+      Marks marks(s_.size());
+      std::vector<std::uint32_t> a, b;
+      std::vector<Point> foot;
+      for (int round = 0; round < n; ++round) {
+        std::vector<std::uint32_t> seeds = c.a_;
+        seeds.insert(seeds.end(), c.b_.begin(), c.b_.end());
+        std::sort(seeds.begin(), seeds.end());
+        seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+        grow(c.transform_, tight_, seeds, a, b, foot, marks);
+        if (a.size() <= c.a_.size()) break;
+        c.a_ = a;
+        c.b_ = b;
+      }
+    }
+    later.clear();
+    std::vector<std::vector<std::size_t>> through(cyclic.size());  // mirror modes through each centre
+    for (std::size_t k = 0; k < modes.size(); ++k) {
+      const SymmetryType type = kTypes[modes[k].first];
+      const Candidate& c = per_type[modes[k].first][modes[k].second];
+      const Params& p = c.params_;
+      if (type == SymmetryType::kRotation && !is_head[k]) {
+        bool implied = false;
+        for (const auto& [centre, n] : cyclic) {
+          const double r = p.angle_ * n / 360.0;
+          implied = implied || (Geom::L2(centre - p.center_) < 2 * eps_ &&
+                                std::abs(r - std::round(r)) * 360.0 / n < order_tolerance(n));
+        }
+        if (!implied) later.push_back(k);
+      } else if (type == SymmetryType::kReflection) {
+        const Affine t = transform_of(p, ref_);
+        long on = -1;
+        for (std::size_t q = 0; q < cyclic.size() && on < 0; ++q)
+          if (Geom::L2(cyclic[q].first * t - cyclic[q].first) < 4 * eps_) on = long(q);
+        if (on < 0) later.push_back(k);
+        else through[std::size_t(on)].push_back(k);
+      }
+    }
+    verify_all(later);
+    // Through each centre, the mirrors with the most seeds first, in batches of 1, 2, 4, … until
+    // one verifies: it and the rotation imply the others.
+    for (std::vector<std::size_t>& list : through)
+      std::stable_sort(list.begin(), list.end(), [&](std::size_t x, std::size_t y) {
+        return per_type[modes[x].first][modes[x].second].seeds_.size() >
+               per_type[modes[y].first][modes[y].second].seeds_.size();
+      });
+    std::vector<std::size_t> next(cyclic.size(), 0);
+    std::vector<char> found(cyclic.size(), 0);
+    for (std::size_t batch = 1;; batch *= 2) {
+      std::vector<std::size_t> round;
+      for (std::size_t q = 0; q < cyclic.size(); ++q)
+        for (std::size_t b = 0; b < batch && !found[q] && next[q] < through[q].size(); ++b)
+          round.push_back(through[q][next[q]++]);
+      if (round.empty()) break;
+      std::sort(round.begin(), round.end());
+      verify_all(round);
+      for (std::size_t q = 0; q < cyclic.size(); ++q)
+        for (std::size_t i = 0; i < next[q]; ++i) found[q] = found[q] || passed[through[q][i]];
+    }
     for (std::size_t k = 0; k < per_type.size(); ++k) {
       std::vector<Candidate> kept;
       for (std::size_t m = 0; m < modes.size(); ++m)
@@ -719,6 +830,29 @@ class Detector {
     return total > 0 ? hit / total : 0.0;
   }
 
+  static std::vector<std::uint32_t> sorted(std::vector<std::uint32_t> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  }
+
+  /// The smallest n with `angle` ≈ m·360/n, gcd(m, n) = 1, whose powers (rotations by k·360/n
+  /// about `centre`) all map at least half of `patch` onto the art; 0 when there is none.
+  int cyclic_order(Point centre, double angle, const std::vector<std::uint32_t>& whole_patch) const {
+    // Every power is tested on at most 256 of the patch's samples, evenly spread: a star of 97
+    // spikes tests 96 powers and the orders near 97, each on the whole star otherwise.
+    std::vector<std::uint32_t> patch;
+    const std::size_t stride = std::max<std::size_t>(1, whole_patch.size() / 256);
+    for (std::size_t k = 0; k < whole_patch.size(); k += stride) patch.push_back(whole_patch[k]);
+    for (int n = 2; n <= o_.max_order_; ++n) {
+      const int m = int(std::lround(angle * n / 360.0));
+      if (m < 1 || std::gcd(m, n) != 1 || std::abs(angle - 360.0 * m / n) > order_tolerance(n)) continue;
+      bool all = true;
+      for (int k = 1; k < n && all; ++k) all = coverage(rotation_about(centre, 2 * kPi * k / n), patch) >= 0.5;
+      if (all) return n;
+    }
+    return 0;
+  }
+
   /// Angle tolerance of order n: the option, but at most a tenth of the step 360/n, so that
   /// n and n + 1 stay apart for any order (the verification of every power decides between them).
   double order_tolerance(int n) const { return std::min(o_.order_tolerance_deg_, 36.0 / n); }
@@ -756,15 +890,7 @@ class Detector {
       std::sort(own.begin(), own.end());
       bool whole = false;  // the order holds on the patches of the whole group
       for (const std::vector<std::uint32_t>* on : {&patch, &own}) {
-        for (int n = 2; n <= o_.max_order_ && !order; ++n) {
-          const int m = int(std::lround(angle * n / 360.0));
-          if (m < 1 || std::gcd(m, n) != 1 || std::abs(angle - 360.0 * m / n) > order_tolerance(n))
-            continue;
-          bool all = true;
-          for (int k = 1; k < n && all; ++k)
-            all = coverage(rotation_about(base.params_.center_, 2 * kPi * k / n), *on) >= 0.5;
-          if (all) order = n;
-        }
+        order = cyclic_order(base.params_.center_, angle, *on);
         whole = order && on == &patch;
         if (order || on == &own || own.size() == patch.size()) break;
       }

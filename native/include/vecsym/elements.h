@@ -75,6 +75,10 @@ struct ElementOptions {
   double gap_distance_ = 0.01;
   /// Largest angle in degrees between an end's tangent and the gap it bridges (default 30).
   double gap_angle_ = 30.0;
+  /// Congruent pieces of one closed outline (a star's spikes, a gear's teeth, a rounded
+  /// rectangle's corners) are the outline's own symmetry, not repeated elements (default off:
+  /// matches within one closed subpath make no elements).
+  bool outline_pieces_ = false;
 };
 
 /// The frame (angle, scale, mirrored) of a map from the prototype: mirrored when it reverses
