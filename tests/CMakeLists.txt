@@ -29,7 +29,10 @@ foreach(src ${VECSYM_TEST_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE vecsym_test_main)
   vecsym_warnings(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
+  # Labels: `evaluation` for the generated-scene suites (Catch tag [evaluation]), `unit` for
+  # the rest; `ctest -L unit` is the quick loop of one stage's work.
+  catch_discover_tests(${name} TEST_SPEC "~[evaluation]" TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600 LABELS unit)
+  catch_discover_tests(${name} TEST_SPEC "[evaluation]" TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600 LABELS evaluation)
 endforeach()
 
 # End-to-end tests through real Inkscape and shell scripts (tests/e2e/*.sh).
@@ -38,11 +41,11 @@ foreach(script ${VECSYM_E2E})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME e2e:${name}
            COMMAND bash ${script} $<TARGET_FILE:vecsym> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e-${name})
-  set_tests_properties(e2e:${name} PROPERTIES TIMEOUT 900)
+  set_tests_properties(e2e:${name} PROPERTIES TIMEOUT 900 LABELS e2e)
 endforeach()
 # The fixed sample of 300 openclipart files (docs/testing.md): two detect processes at a time,
 # up to 60 s a file. Labelled `sweep` so that the sanitizer pass of tests/setup.sh can leave it out.
-set_tests_properties(e2e:sweep_sample PROPERTIES TIMEOUT 3600 PROCESSORS 2 LABELS sweep)
+set_tests_properties(e2e:sweep_sample PROPERTIES TIMEOUT 3600 PROCESSORS 2 LABELS "e2e;sweep")
 
 # The fuzz corpus (crashers found by the fuzzer included) replayed through the fuzz target, in
 # every build; no libFuzzer needed (tests/fuzz/replay_main.cpp).
@@ -50,4 +53,4 @@ add_executable(fuzz_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_detect.cpp ${PR
 target_link_libraries(fuzz_replay PRIVATE vecsym_extension)
 vecsym_warnings(fuzz_replay)
 add_test(NAME fuzz:corpus COMMAND fuzz_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
-set_tests_properties(fuzz:corpus PROPERTIES TIMEOUT 900)
+set_tests_properties(fuzz:corpus PROPERTIES TIMEOUT 900 LABELS unit)
