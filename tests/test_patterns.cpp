@@ -209,42 +209,31 @@ bool selected(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("patterns: the 17 wallpaper groups of a tiled leaf") {
+/// Every wallpaper group tiled 4 × 4 with `motif`: the group named, and the primitive cell's
+/// area; with `whole`, also every copy covered and every reported translation listed.
+void check_wallpaper_groups(const std::string& motif, bool whole) {
   std::string table = "expected               found                        \n";
   int right = 0, total = 0;
   for (const GroupSpec& spec : wallpaper_groups()) {
     if (!selected(spec.name_)) continue;
-    const Outcome o = classify(tiling_svg(spec, 4, 4), 16 * spec.reps_.size());
+    const Outcome o = classify(tiling_svg(spec, 4, 4, motif), 16 * spec.reps_.size());
     const std::string expected = "wallpaper " + spec.name_;
     table += row(expected, o);
     ++total;
     right += o.found_ == expected;
     INFO(spec.name_);
     CHECK(o.found_ == expected);
-    // The primitive cell, every copy, every translation the detector reported.
     CHECK(o.measure_ == Approx(std::abs(Geom::cross(spec.a_, spec.b_)) * kCell * kCell).epsilon(0.01));
+    if (!whole) continue;
     CHECK(o.elements_ == o.all_elements_);
     CHECK(o.translations_listed_);
   }
   WARN(table << right << " of " << total << " wallpaper groups named right");
 }
 
-TEST_CASE("patterns: the 17 wallpaper groups of a tiled hook") {
-  std::string table = "expected               found                        \n";
-  int right = 0, total = 0;
-  for (const GroupSpec& spec : wallpaper_groups()) {
-    if (!selected(spec.name_)) continue;
-    const Outcome o = classify(tiling_svg(spec, 4, 4, "hook"), 16 * spec.reps_.size());
-    const std::string expected = "wallpaper " + spec.name_;
-    table += row(expected, o);
-    ++total;
-    right += o.found_ == expected;
-    INFO(spec.name_);
-    CHECK(o.found_ == expected);
-    CHECK(o.measure_ == Approx(std::abs(Geom::cross(spec.a_, spec.b_)) * kCell * kCell).epsilon(0.01));
-  }
-  WARN(table << right << " of " << total << " wallpaper groups named right");
-}
+TEST_CASE("patterns: the 17 wallpaper groups of a tiled leaf") { check_wallpaper_groups("leaf", true); }
+
+TEST_CASE("patterns: the 17 wallpaper groups of a tiled hook") { check_wallpaper_groups("hook", false); }
 
 TEST_CASE("patterns: tilings turned by 30 degrees name the same groups") {
   std::string table;
