@@ -39,10 +39,17 @@ function(vecsym_warnings target)
 endfunction()
 
 # --- the library: every stage of the pipeline, no I/O beyond parsing given bytes ---
-file(GLOB VECSYM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/native/src/*.cpp)
+# One folder per stage under native/src (docs/design.md "Source layout"); each private header sits
+# beside its source and is included by its name alone.
+set(VECSYM_STAGES svg sampling matching symmetry elements arrangement unwarp edit report pipeline util)
+set(VECSYM_PRIVATE_INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/native/src)
+foreach(stage ${VECSYM_STAGES})
+  list(APPEND VECSYM_PRIVATE_INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/native/src/${stage})
+endforeach()
+file(GLOB_RECURSE VECSYM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/native/src/*.cpp)
 add_library(vecsym_core STATIC ${VECSYM_CORE_SOURCES})
 target_include_directories(vecsym_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/native/include
-                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/native/src)
+                                       PRIVATE ${VECSYM_PRIVATE_INCLUDES})
 target_link_libraries(vecsym_core PUBLIC 2Geom::2geom pugixml::pugixml Eigen3::Eigen Boost::boost
                                          nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(vecsym_core PUBLIC VECSYM_VERSION="${PROJECT_VERSION}")

@@ -4,7 +4,8 @@ include(Catch)
 # One Catch2 executable per module test file (tests/test_<module>.cpp), sharing one main.
 add_library(vecsym_test_main STATIC test_main.cpp)
 target_link_libraries(vecsym_test_main PUBLIC Catch2::Catch2 vecsym_extension)
-target_include_directories(vecsym_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The tests also reach the library's private headers (building blocks tested directly).
+target_include_directories(vecsym_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${VECSYM_PRIVATE_INCLUDES})
 target_compile_definitions(vecsym_test_main PUBLIC
   VECSYM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VECSYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

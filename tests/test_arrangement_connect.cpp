@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "../native/src/arrangement_detail.h"
+#include "arrangement_detail.h"
 
 using namespace vecsym;
 using namespace vecsym::arrangement_detail;

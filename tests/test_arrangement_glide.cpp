@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "../native/src/arrangement_limits.h"
+#include "arrangement_limits.h"
 #include "support/scenes_offset.h"
 #include "support/synthetic_elements.h"
 

@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "../native/src/arrangement_limits.h"
+#include "arrangement_limits.h"
 #include "support/scenes_offset.h"
 #include "support/synthetic_elements.h"
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "../native/src/arrangement_detail.h"
+#include "arrangement_detail.h"
 #include "support/synthetic_elements.h"
 #include "vecsym/curve_length.h"
 

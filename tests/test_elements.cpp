@@ -8,7 +8,7 @@
 #include <set>
 
 #include "support/scenes.h"
-#include "../native/src/transform_fit.h"
+#include "transform_fit.h"
 
 using namespace vecsym;
 using namespace vecsym::testing;

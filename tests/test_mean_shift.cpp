@@ -1,9 +1,9 @@
-/// Mean-shift clustering (native/src/mean_shift.h): modes, members, merging, determinism.
+/// Mean-shift clustering (native/src/symmetry/mean_shift.h): modes, members, merging, determinism.
 #include <catch2/catch.hpp>
 
 #include <random>
 
-#include "../native/src/mean_shift.h"  // private header of the library, tested directly
+#include "mean_shift.h"  // private header of the library, tested directly
 
 using namespace vecsym;
 

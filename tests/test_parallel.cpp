@@ -1,4 +1,4 @@
-// Running independent work on several threads (native/src/parallel.h) and the promise that
+// Running independent work on several threads (native/src/util/parallel.h) and the promise that
 // goes with it: detection finds the same, byte for byte, on any number of threads.
 #include <algorithm>
 #include <atomic>
@@ -8,7 +8,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "../native/src/parallel.h"
+#include "parallel.h"
 #include "support/scenes.h"
 #include "vecsym/report.h"
 
