@@ -46,6 +46,61 @@ std::vector<Symmetry> Detector::run() {
   // that are multiples of 360/n, and one mirror through that centre verified implies the
   // others (the group is D_n, name_symmetries reports it once). What is implied is not
   // verified; what is not implied is, as before.
+  // Figures whose order is read off the figure itself (intrinsic_groups) come first: their
+  // rotations and, where one is found, their mirrors imply those modes too.
+  std::vector<Candidate> intrinsic;
+  {
+    Marks marks(s_.size());
+    intrinsic = intrinsic_groups(marks);
+  }
+  std::vector<std::pair<Point, int>> cyclic;  // centres of cyclic groups of high order, and orders
+  std::vector<char> mirrored;                 // per centre: a mirror through it is verified
+  for (const Candidate& c : intrinsic)
+    if (c.params_.type_ == SymmetryType::kRotation) {
+      cyclic.push_back({c.params_.center_, c.order_});
+      mirrored.push_back(0);
+    } else {
+      mirrored.back() = 1;  // a mirror follows its rotation
+    }
+  const std::size_t intrinsic_centres = cyclic.size();
+  // The shapes that are a figure of high order by themselves, with its centre. Every symmetry of
+  // a bounded figure fixes its centroid: a mode seeded on one such shape alone that moves the
+  // centre maps a piece of the figure onto another piece (the crossings of a star's strokes),
+  // no symmetry of the figure, and is not verified.
+  std::map<std::size_t, Point> figure_centre;  // shape -> centre
+  std::vector<char> sole(cyclic.size(), 0);    // per centre: of a figure that is one shape
+  for (const Candidate& c : intrinsic) {
+    if (c.params_.type_ != SymmetryType::kRotation) continue;
+    const std::size_t shape = shape_[curve_of(c.seeds_.front())];
+    bool one = true;
+    for (std::uint32_t i : c.seeds_) one = one && shape_[curve_of(i)] == shape;
+    if (!one) continue;
+    figure_centre[shape] = c.params_.center_;
+    for (std::size_t q = 0; q < intrinsic_centres; ++q)
+      sole[q] = sole[q] || Geom::L2(cyclic[q].first - c.params_.center_) < 1e-9;
+  }
+  auto within_figure = [&](const Candidate& c) {
+    if (figure_centre.empty() || c.seeds_.empty()) return false;
+    const auto it = figure_centre.find(shape_[curve_of(c.seeds_.front())]);
+    if (it == figure_centre.end()) return false;
+    for (std::uint32_t i : c.seeds_)
+      if (shape_[curve_of(i)] != it->first) return false;
+    const Point centre = it->second;
+    return Geom::L2(centre * transform_of(c.params_, ref_) - centre) >= 4 * eps_;
+  };
+  // Is rotation `p` a power of one of the cyclic groups? About the centre of a figure that is
+  // one shape, every rotation is: the figure's group is the whole of its rotations, and a mode
+  // between two of its powers (modes of neighbouring powers blend when the step is near the
+  // angle bandwidth) is one of them or none.
+  auto implied = [&](const Params& p) {
+    for (std::size_t q = 0; q < cyclic.size(); ++q) {
+      const auto& [centre, n] = cyclic[q];
+      if (!(Geom::L2(centre - p.center_) < 2 * eps_)) continue;
+      const double r = p.angle_ * n / 360.0;
+      if ((q < sole.size() && sole[q]) || std::abs(r - std::round(r)) * 360.0 / n < order_tolerance(n)) return true;
+    }
+    return false;
+  };
   std::vector<std::size_t> first, later;
   std::vector<long> group_of(modes.size(), -1);  // rotation mode -> its centre's group in heads
   std::vector<std::size_t> heads;                // per centre: the mode of smallest angle
@@ -58,6 +113,7 @@ std::vector<Symmetry> Detector::run() {
       continue;
     }
     const Params& p = per_type[modes[k].first][modes[k].second].params_;
+    if (implied(p) || within_figure(per_type[modes[k].first][modes[k].second])) continue;
     for (std::size_t g = 0; g < heads.size() && group_of[k] < 0; ++g)
       if (Geom::L2(centre_of_group[g] - p.center_) < 2 * eps_) group_of[k] = long(g);
     if (group_of[k] < 0) {
@@ -75,7 +131,6 @@ std::vector<Symmetry> Detector::run() {
   std::sort(first.begin(), first.end());
   verify_all(first);
   // Verified heads of a cyclic order: their centres and orders.
-  std::vector<std::pair<Point, int>> cyclic;
   for (std::size_t h : heads) {
     if (!passed[h]) continue;
     Candidate& c = per_type[modes[h].first][modes[h].second];
@@ -105,14 +160,9 @@ std::vector<Symmetry> Detector::run() {
     const SymmetryType type = kTypes[modes[k].first];
     const Candidate& c = per_type[modes[k].first][modes[k].second];
     const Params& p = c.params_;
+    if (within_figure(c)) continue;
     if (type == SymmetryType::kRotation && !is_head[k]) {
-      bool implied = false;
-      for (const auto& [centre, n] : cyclic) {
-        const double r = p.angle_ * n / 360.0;
-        implied = implied || (Geom::L2(centre - p.center_) < 2 * eps_ &&
-                              std::abs(r - std::round(r)) * 360.0 / n < order_tolerance(n));
-      }
-      if (!implied) later.push_back(k);
+      if (!implied(p)) later.push_back(k);
     } else if (type == SymmetryType::kReflection) {
       const Affine t = transform_of(p, ref_);
       long on = -1;
@@ -132,6 +182,7 @@ std::vector<Symmetry> Detector::run() {
     });
   std::vector<std::size_t> next(cyclic.size(), 0);
   std::vector<char> found(cyclic.size(), 0);
+  for (std::size_t q = 0; q < intrinsic_centres; ++q) found[q] = mirrored[q];
   for (std::size_t batch = 1;; batch *= 2) {
     std::vector<std::size_t> round;
     for (std::size_t q = 0; q < cyclic.size(); ++q)
@@ -149,6 +200,8 @@ std::vector<Symmetry> Detector::run() {
       if (modes[m].first == k && passed[m]) kept.push_back(std::move(per_type[k][modes[m].second]));
     per_type[k] = std::move(kept);
   }
+  for (Candidate& c : intrinsic)
+    per_type[c.params_.type_ == SymmetryType::kRotation ? 1 : 0].push_back(std::move(c));
   parallel_for(per_type.size(), threads_, [&](std::size_t k) {
     const SymmetryType type = kTypes[k];
     std::vector<Candidate> found = deduplicate(std::move(per_type[k]));
@@ -173,7 +226,7 @@ std::vector<Symmetry> detect_symmetries(const Scene& scene, const Samples& sampl
                                         const std::vector<Match>& matches,
                                         const SymmetryOptions& options, int threads,
                                         const std::vector<std::pair<std::size_t, std::size_t>>& outlines) {
-  if (samples.size() == 0 || matches.empty()) return {};
+  if (samples.size() == 0) return {};
   return Detector(scene, samples, matches, options, threads, outlines).run();
 }
 

@@ -50,6 +50,7 @@ struct Candidate {
   double score_ = 0.0;
   std::vector<std::uint32_t> seeds_;
   int order_ = 0;
+  bool intrinsic_ = false;  ///< from intrinsic_groups: no displacement test (score())
 };
 
 class Detector {
@@ -138,6 +139,13 @@ class Detector {
 
   /// Verify a mode: grow, refit, regrow; fill patches, score and final parameters.
   bool verify(Candidate& c, Marks& marks) const;
+  /// Figures of high order (intrinsic.cpp): per closed shape, and for the whole art, the largest
+  /// n ≥ 3 whose rotation by 360/n about the centroid maps the figure onto itself,
+  /// verified, with order_ set, and a mirror through its centre when one holds. Their modes
+  /// need no verification of their own (run()).
+  std::vector<Candidate> intrinsic_groups(Marks& marks) const;
+  /// Does `t` map every one of `probes` onto the art within `tolerance`?
+  bool maps_all(const Affine& t, const std::vector<std::uint32_t>& probes, double tolerance) const;
 
   /// Score (§4.3 verification): how completely the patches cover the shapes they touch (see
   /// group_shapes), the mean of both sides' covered fractions of arc length (side b measured

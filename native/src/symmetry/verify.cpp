@@ -170,8 +170,9 @@ bool Detector::score(Candidate& c) const {
   c.length_ = length_a;
   c.score_ = 0.5 * (fa + fb);
   // A map that hardly moves its patch is the identity within tolerance (e.g. a round shape
-  // turned by a few degrees): trivial.
-  if (moved / length < o_.min_displacement_ * size_) return false;
+  // turned by a few degrees): trivial. Not so for a figure's own rotation of high order, which
+  // moves its samples little by nature and whose corners have told it from a round figure.
+  if (!c.intrinsic_ && moved / length < o_.min_displacement_ * size_) return false;
   return c.length_ >= o_.min_support_length_ * size_ && c.score_ >= o_.min_score_;
 }
 
@@ -197,9 +198,17 @@ int Detector::cyclic_order(Point centre, double angle, const std::vector<std::ui
   std::vector<std::uint32_t> patch;
   const std::size_t stride = std::max<std::size_t>(1, whole_patch.size() / 256);
   for (std::size_t k = 0; k < whole_patch.size(); k += stride) patch.push_back(whole_patch[k]);
+  // The orders whose m·360/n lies within tolerance, nearest first: next to a high order the
+  // fractions crowd (5° is 1·360/72, and 1·360/65 is within 36/65° of it), and the powers of a
+  // wrong neighbour can still cover a figure close to round.
+  std::vector<std::pair<double, int>> orders;  // (|angle − m·360/n|, n)
   for (int n = 2; n <= o_.max_order_; ++n) {
     const int m = int(std::lround(angle * n / 360.0));
-    if (m < 1 || std::gcd(m, n) != 1 || std::abs(angle - 360.0 * m / n) > order_tolerance(n)) continue;
+    const double error = std::abs(angle - 360.0 * m / n);
+    if (m >= 1 && std::gcd(m, n) == 1 && error <= order_tolerance(n)) orders.push_back({error, n});
+  }
+  std::stable_sort(orders.begin(), orders.end());
+  for (const auto& [error, n] : orders) {
     bool all = true;
     for (int k = 1; k < n && all; ++k) all = coverage(rotation_about(centre, 2 * kPi * k / n), patch) >= 0.5;
     if (all) return n;
