@@ -11,6 +11,7 @@
 #include <2geom/transforms.h>
 
 #include "support/scenes.h"
+#include "support/star_polygon.h"
 #include "vecsym/pipeline.h"
 #include "vecsym/symmetry.h"
 
@@ -18,6 +19,7 @@ using namespace vecsym;
 using vecsym::testing::Encoding;
 using vecsym::testing::GeneratedScene;
 using vecsym::testing::run_detect;
+using vecsym::testing::star_svg;
 
 namespace {
 
@@ -41,40 +43,6 @@ int count(const Detection& d, SymmetryType type) {
   int n = 0;
   for (const Symmetry& s : d.symmetries_) n += s.type_ == type;
   return n;
-}
-
-/// A regular star polygon {n/k} (k = 1: the polygon) about `c`, radius r: one closed path, or
-/// with `clones` one spike in <defs> and n <use> clones turned about the centre (as Inkscape's
-/// Transform dialog or Tiled Clones make them).
-std::string star_svg(int n, int k, Point c, double r, double turn, bool clones) {
-  auto corner = [&](int i) {
-    const double a = turn + 2 * kPi * double(i) * k / n;
-    return c + r * Point(std::cos(a), std::sin(a));
-  };
-  std::string body;
-  char buf[200];
-  if (clones) {  // one spike (half edge, corner, half edge) in <defs>, turned by <use> clones
-    const Point a = 0.5 * (corner(-1) + corner(0)), b = corner(0), e = 0.5 * (corner(0) + corner(1));
-    std::snprintf(buf, sizeof buf, "<defs><path id=\"spike\" d=\"M %.6f %.6f L %.6f %.6f L %.6f %.6f\"/></defs>\n",
-                  a[0], a[1], b[0], b[1], e[0], e[1]);
-    body += buf;
-    for (int i = 0; i < n; ++i) {
-      std::snprintf(buf, sizeof buf, "<use xlink:href=\"#spike\" transform=\"rotate(%.9f %.6f %.6f)\"/>\n",
-                    360.0 * double(i) * k / n, c[0], c[1]);
-      body += buf;
-    }
-  } else {
-    body = "<path d=\"M";
-    for (int i = 0; i < n; ++i) {
-      const Point p = corner(i);
-      std::snprintf(buf, sizeof buf, " %.6f %.6f", p[0], p[1]);
-      body += buf;
-      if (i == 0) body += " L";
-    }
-    body += " Z\"/>\n";
-  }
-  return "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"1000\" height=\"1000\" viewBox=\"0 0 1000 1000\">"
-         "<g style=\"fill:none;stroke:#000;stroke-width:1\">\n" + body + "</g></svg>\n";
 }
 
 }  // namespace

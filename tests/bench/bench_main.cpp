@@ -1,10 +1,12 @@
-// vecsym_bench: times the whole `vecsym detect --format=json` process on real drawings and on
-// generated scenes of growing size, next to a no-op inkex effect, and prints its tables (wall
-// time, stages, peak RSS, counts, log-log slope, targets; docs/performance.md). Always exits 0
-// once the tables are printed: a benchmark reports, it does not judge.
+// vecsym_bench: times the whole `vecsym detect --format=json` process on named real drawings and
+// on generated scenes of growing size, next to a no-op inkex effect, on a seeded sample of
+// openclipart drawings and on star polygons, and prints its tables (wall time, stages, peak RSS,
+// counts, log-log slope, percentiles, targets; docs/performance.md). `--only` picks the suites.
+// Always exits 0 once the tables are printed: a benchmark reports, it does not judge.
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,8 +19,11 @@
 
 #include "machine.h"
 #include "measure.h"
+#include "real_series.h"
 #include "process.h"
 #include "scene_layout.h"
+#include "stage_table.h"
+#include "star_series.h"
 #include "table.h"
 #include "vecsym/options.h"
 
@@ -52,21 +57,27 @@ constexpr int kDefaultStageRuns = 3;
 constexpr const char* kSeriesDefaults = "defaults";  ///< plain `vecsym detect --format=json`
 constexpr const char* kSeriesPerTile = "per-tile";   ///< scene-size fractions scaled to one tile
 
+// The suites `--only` chooses from.
+constexpr const char* kSuiteDrawings = "drawings";    ///< the floor and the five named drawings
+constexpr const char* kSuiteGenerated = "generated";  ///< generated scenes of N elements
+constexpr const char* kSuiteReal = "real";            ///< the seeded openclipart sample
+constexpr const char* kSuiteStars = "stars";          ///< star polygons {N/k}
+constexpr const char* kRealPackage = "openclipart-svg";
+constexpr int kRealCount = 200, kQuickRealCount = 5, kRealSlowest = 10;
+constexpr std::uint64_t kRealSeed = 20;
+constexpr int kStarFirst = 5, kStarLast = 120, kQuickStarLast = 8;
+
 // Performance targets (docs/performance.md): informative, never the exit code.
 constexpr double kWreathMedianMs = 50.0;
-constexpr double kWreathSpeedup = 5.0;
+constexpr double kWreathSpeedup = 4.0;
 constexpr int kLargeN = 3000;
 constexpr double kLargeMedianMs = 3000.0;
 constexpr int kSlopeFrom = 100, kSlopeTo = 3000;
-constexpr double kMaxSlope = 1.3;
+constexpr double kMaxSlope = 1.2;
+constexpr double kRealP90Ms = 500.0, kRealP99Ms = 2000.0, kRealMaxMs = 10000.0;
+constexpr double kStarMaxMs = 100.0;
 constexpr double kLargeRssMb = 300.0;
 constexpr double kAllN = 1e300;  ///< upper bound of "all N"
-
-struct Row {
-  Case case_;
-  CaseResult result_;
-  bool skipped_ = false;
-};
 
 /// Options of the per-tile series: every option given as a fraction of the scene size is scaled
 /// by tile/canvas, so that each tile is sampled and matched as finely as a one-tile scene is.
@@ -84,13 +95,6 @@ std::vector<std::string> per_tile_options(double factor) {
   return out;
 }
 
-std::string ms(const Summary& s, double Summary::*field) { return s.count_ ? fixed(s.*field, 1) : "-"; }
-
-std::string count(const CaseResult& r, const char* key) {
-  auto it = r.document_.find(key);
-  return it == r.document_.end() ? "-" : fixed(it->second, 0);
-}
-
 void print_main_table(const std::vector<Row>& rows, bool inkex) {
   std::vector<std::string> headers = {"case", "KB", "N", "curves", "samples", "matches", "median ms", "min",
                                       "max", "runs", "CPU ms", "RSS MB"};
@@ -105,13 +109,13 @@ void print_main_table(const std::vector<Row>& rows, bool inkex) {
       t.add(cells);
       continue;
     }
-    cells.insert(cells.end(), {count(r, "curves"), count(r, "samples"), count(r, "matches"),
-                               ms(r.wall_ms_, &Summary::median_), ms(r.wall_ms_, &Summary::min_),
-                               ms(r.wall_ms_, &Summary::max_), std::to_string(r.wall_ms_.count_),
-                               ms(r.cpu_ms_, &Summary::median_), r.wall_ms_.count_ ? fixed(r.max_rss_mb_, 1) : "-"});
+    cells.insert(cells.end(), {document_count(r, "curves"), document_count(r, "samples"), document_count(r, "matches"),
+                               summary_ms(r.wall_ms_, &Summary::median_), summary_ms(r.wall_ms_, &Summary::min_),
+                               summary_ms(r.wall_ms_, &Summary::max_), std::to_string(r.wall_ms_.count_),
+                               summary_ms(r.cpu_ms_, &Summary::median_), r.wall_ms_.count_ ? fixed(r.max_rss_mb_, 1) : "-"});
     if (inkex) {
       if (r.inkex_ms_) {
-        cells.insert(cells.end(), {ms(*r.inkex_ms_, &Summary::median_), ms(*r.inkex_ms_, &Summary::min_)});
+        cells.insert(cells.end(), {summary_ms(*r.inkex_ms_, &Summary::median_), summary_ms(*r.inkex_ms_, &Summary::min_)});
         cells.push_back(r.wall_ms_.count_ && r.wall_ms_.median_ > 0
                             ? fixed(r.inkex_ms_->median_ / r.wall_ms_.median_, 1) + "x"
                             : "-");
@@ -124,32 +128,14 @@ void print_main_table(const std::vector<Row>& rows, bool inkex) {
   t.print(std::cout);
 }
 
-void print_stage_table(const std::vector<Row>& rows, int stage_runs) {
-  std::vector<std::string> stages;
-  for (const Row& row : rows)
-    for (const auto& s : row.result_.stage_order_)
-      if (std::find(stages.begin(), stages.end(), s) == stages.end()) stages.push_back(s);
-  stages = pipeline_order(stages);
-  const bool has_total = std::find(stages.begin(), stages.end(), "total") != stages.end();
-  std::vector<std::string> headers = {"case"};
-  headers.insert(headers.end(), stages.begin(), stages.end());
-  if (has_total) headers.push_back("outside");
-  Table t(headers);
-  for (const Row& row : rows) {
-    if (row.skipped_ || row.result_.stages_ms_.empty()) continue;
-    std::vector<std::string> cells = {row.case_.name_};
-    for (const auto& s : stages) {
-      auto it = row.result_.stages_ms_.find(s);
-      cells.push_back(it == row.result_.stages_ms_.end() ? "-" : fixed(it->second.median_, 1));
-    }
-    if (has_total) cells.push_back(ms(row.result_.outside_ms_, &Summary::median_));
-    t.add(cells);
-  }
+void print_stages(const std::vector<Row>& rows, int stage_runs) {
   std::cout << "\nStage times, ms: the report's timing_ms, median of " << stage_runs
             << " --timing run(s);\n"
             << "outside = that run's wall time − its total (exec, reading and parsing the SVG, writing the report, "
                "exit)\n";
-  t.print(std::cout);
+  std::vector<const Row*> shown;
+  for (const Row& row : rows) shown.push_back(&row);
+  print_stage_table(shown, std::cout);
 }
 
 /// N and median wall time of the successful rows of one series.
@@ -201,7 +187,8 @@ void print_slopes(const std::vector<Row>& rows, const std::vector<std::string>& 
   t.print(std::cout);
 }
 
-void print_targets(const std::vector<Row>& rows, const std::vector<std::string>& series) {
+void print_targets(const std::vector<Row>& rows, const std::vector<std::string>& series,
+                   const std::optional<RealSeriesResult>& real, const std::optional<StarSeriesResult>& stars) {
   std::cout << "\nTargets (informative, the exit code does not depend on them)\n";
   Table t({"target", "measured", "limit", "result"});
   auto verdict = [](std::optional<double> v, bool pass) { return !v ? "n/a" : pass ? "PASS" : "FAIL"; };
@@ -217,15 +204,25 @@ void print_targets(const std::vector<Row>& rows, const std::vector<std::string>&
     wreath_ms = wreath->result_.wall_ms_.median_;
     if (wreath->result_.inkex_ms_ && *wreath_ms > 0) wreath_ratio = wreath->result_.inkex_ms_->median_ / *wreath_ms;
   }
-  add("wreath median", wreath_ms, " ms", true, kWreathMedianMs, 1);
-  add("wreath: inkex no-op / vecsym", wreath_ratio, "x", false, kWreathSpeedup, 1);
+  if (wreath) {
+    add("wreath median", wreath_ms, " ms", true, kWreathMedianMs, 1);
+    add("wreath: inkex no-op / vecsym", wreath_ratio, "x", false, kWreathSpeedup, 1);
+  }
+  if (real) {
+    add("real drawings p90", real->p90_ms_, " ms", true, kRealP90Ms, 0);
+    add("real drawings p99", real->p99_ms_, " ms", true, kRealP99Ms, 0);
+    add("real drawings max", real->max_ms_, " ms", true, kRealMaxMs, 0);
+    add("real drawings stopped by the time limit", real->stopped_, "", true, 0, 0);
+  }
+  if (stars) add("slowest star " + stars->slowest_, stars->max_ms_, " ms", true, kStarMaxMs, 1);
   for (const auto& s : series) {
     const Row* large = find_row(rows, s, kLargeN);
+    if (!large) continue;
     std::optional<double> large_ms, large_rss;
-    if (large && !large->skipped_ && large->result_.wall_ms_.count_) {
+    if (!large->skipped_ && large->result_.wall_ms_.count_) {
       large_ms = large->result_.wall_ms_.median_;
       large_rss = large->result_.max_rss_mb_;
-    } else if (large && (large->skipped_ || large->result_.timed_out_)) {
+    } else if (large->skipped_ || large->result_.timed_out_) {
       large_ms = 1e300;  // did not finish: fails the time target
     }
     const std::string tag = " (" + s + ")";
@@ -267,11 +264,27 @@ int main(int argc, char** argv) {
   std::vector<int> sizes = kDefaultSizes;
   std::vector<std::string> series = {kSeriesDefaults, kSeriesPerTile};
   bool quick = false, no_inkex = false, no_drawings = false;
+  std::vector<std::string> suites = {kSuiteDrawings, kSuiteGenerated, kSuiteReal, kSuiteStars};
+  int real_count = kRealCount, real_slowest = kRealSlowest;
+  std::uint64_t real_seed = kRealSeed;
+  std::vector<int> star_range = {kStarFirst, kStarLast};
   int stage_runs = kDefaultStageRuns;
   double timeout_s = static_cast<double>(config.timeout_.count()) / 1000.0;
   double budget_s = static_cast<double>(config.case_budget_.count()) / 1000.0;
-  app.add_flag("--quick", quick, "smoke run: N <= " + std::to_string(kQuickMaxSize) +
-                                     ", 1 run each, inkex skipped when absent");
+  app.add_flag("--quick", quick, "smoke run: N <= " + std::to_string(kQuickMaxSize) + ", " +
+                                     std::to_string(kQuickRealCount) + " real drawings, stars N <= " +
+                                     std::to_string(kQuickStarLast) + ", 1 run each, inkex skipped when absent");
+  app.add_option("--only", suites, "suites to run: drawings, generated, real, stars")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--real-count", real_count, "files in the real-drawing sample")->capture_default_str();
+  app.add_option("--real-seed", real_seed, "seed of the real-drawing sample")->capture_default_str();
+  app.add_option("--real-slowest", real_slowest, "slowest real drawings shown with their stages")
+      ->capture_default_str();
+  app.add_option("--stars", star_range, "first and last N of the star series")
+      ->expected(2)
+      ->delimiter(',')
+      ->capture_default_str();
   app.add_option("--exe", config.exe_, "the vecsym executable")->capture_default_str();
   app.add_option("--runs", config.runs_, "timed runs per case (median, min, max)")->capture_default_str();
   app.add_option("--stage-runs", stage_runs, "--timing runs per case for the stage table")->capture_default_str();
@@ -294,7 +307,17 @@ int main(int argc, char** argv) {
     config.runs_ = 1;
     stage_runs = 1;
     std::erase_if(sizes, [](int n) { return n > kQuickMaxSize; });
+    real_count = std::min(real_count, kQuickRealCount);
+    star_range[1] = std::min(star_range[1], kQuickStarLast);
   }
+  auto chosen = [&](const char* suite) { return std::find(suites.begin(), suites.end(), suite) != suites.end(); };
+  for (const auto& suite : suites)
+    if (suite != kSuiteDrawings && suite != kSuiteGenerated && suite != kSuiteReal && suite != kSuiteStars) {
+      std::cerr << "vecsym_bench: unknown suite " << suite << "\n";
+      return 2;
+    }
+  if (no_drawings) std::erase(suites, std::string(kSuiteDrawings));
+  if (!chosen(kSuiteGenerated)) sizes.clear();
   config.stage_runs_ = std::max(1, stage_runs);
   config.runs_ = std::max(1, config.runs_);
   config.timeout_ = std::chrono::milliseconds(static_cast<long long>(timeout_s * 1000.0));
@@ -304,7 +327,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::string inkex_note;
-  config.inkex_ = !no_inkex;
+  config.inkex_ = !no_inkex && chosen(kSuiteDrawings);
   if (config.inkex_ && !(fs::exists(config.python_) && fs::exists(config.inkex_script_) &&
                          fs::exists(fs::path(config.inkex_dir_) / "inkex"))) {
     config.inkex_ = false;
@@ -326,17 +349,16 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   std::vector<std::string> notes;
   if (!inkex_note.empty()) notes.push_back(inkex_note);
-  {
+  if (chosen(kSuiteDrawings)) {
     const fs::path floor_path = fs::path(work_dir) / "floor.svg";
     std::ofstream(floor_path) << kFloorSvg;
     rows.push_back({{kFloorLabel, "drawing", floor_path.string(), 0, {}}, {}});
-  }
-  if (!no_drawings)
     for (const Drawing& d : kDrawings) {
       const fs::path path = fs::path(drawings_dir) / d.path_;
       if (fs::exists(path)) rows.push_back({{d.label_, "drawing", path.string(), 0, {}}, {}});
       else notes.push_back(std::string("drawing missing: ") + path.string());
     }
+  }
   std::sort(sizes.begin(), sizes.end());
   sizes.erase(std::unique(sizes.begin(), sizes.end()), sizes.end());
   for (int n : sizes) {
@@ -382,6 +404,24 @@ int main(int argc, char** argv) {
     if (!row.result_.error_.empty()) notes.push_back(row.case_.name_ + ": " + row.result_.error_);
     std::cerr << (row.result_.wall_ms_.count_ ? fixed(row.result_.wall_ms_.median_, 1) + " ms" : "failed") << "\n";
   }
+  // The series of many files, printed after the main tables.
+  std::ostringstream series_out;
+  std::optional<RealSeriesResult> real;
+  if (chosen(kSuiteReal)) {
+    std::string error;
+    const std::vector<std::string> all = package_svgs(kRealPackage, error);
+    if (all.empty()) {
+      notes.push_back("real-drawing series skipped: " + error);
+    } else {
+      const std::vector<std::string> sample = seeded_sample(all, real_count, real_seed);
+      series_out << "\nReal-drawing sample: " << sample.size() << " of the " << all.size() << " .svg files of `dpkg -L "
+                 << kRealPackage << "`, sorted, then a partial Fisher–Yates shuffle on mt19937_64 seeded "
+                 << real_seed << " (--real-count, --real-seed)\n";
+      real = run_real_series(sample, config, drawings_dir, real_slowest, series_out);
+    }
+  }
+  std::optional<StarSeriesResult> stars;
+  if (chosen(kSuiteStars)) stars = run_star_series(star_range[0], star_range[1], scene_exe, config, series_out);
   const std::string load_end = load_average();
 
   std::cout << "vecsym_bench: " << machine.cpu_ << ", " << machine.cores_ << " logical CPUs, "
@@ -395,16 +435,22 @@ int main(int argc, char** argv) {
   if (config.inkex_)
     std::cout << "\ninkex: PYTHONPATH=" << config.inkex_dir_ << " " << config.python_ << " " << config.inkex_script_
               << " FILE > /dev/null, runs alternating with vecsym's";
-  const SceneLayout largest = scene_layout(sizes.empty() ? 1 : sizes.back());
-  std::cout << "\nseries: " << kSeriesDefaults << " = no options; " << kSeriesPerTile
-            << " = every 'fraction of scene size' option × tile/canvas, e.g. at N=" << sizes.back() << ": "
-            << (sizes.empty() ? "" : join(per_tile_options(largest.tile_ / largest.canvas_), " ")) << "\n";
+  if (!sizes.empty()) {
+    const SceneLayout largest = scene_layout(sizes.back());
+    std::cout << "\nseries: " << kSeriesDefaults << " = no options; " << kSeriesPerTile
+              << " = every 'fraction of scene size' option × tile/canvas, e.g. at N=" << sizes.back() << ": "
+              << join(per_tile_options(largest.tile_ / largest.canvas_), " ");
+  }
+  std::cout << "\n";
   const ProcessResult floor = run_process({{"/bin/true"}, {}, "/dev/null"});
   std::cout << "RSS floor (the same measurement of /bin/true): " << fixed(floor.max_rss_mb_, 1) << " MB\n\n";
-  print_main_table(rows, config.inkex_);
-  print_stage_table(rows, config.stage_runs_);
-  print_slopes(rows, series);
-  print_targets(rows, series);
+  if (!rows.empty()) {
+    print_main_table(rows, config.inkex_);
+    print_stages(rows, config.stage_runs_);
+  }
+  if (!sizes.empty()) print_slopes(rows, series);
+  std::cout << series_out.str();
+  print_targets(rows, sizes.empty() ? std::vector<std::string>{} : series, real, stars);
   if (!notes.empty()) {
     std::cout << "\nNotes\n";
     for (const auto& n : notes) std::cout << "- " << n << "\n";

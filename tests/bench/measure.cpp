@@ -27,7 +27,7 @@ std::string failure(const std::string& what, const ProcessResult& r) {
 
 /// Reads timing_ms and document from a report; false (and `error`) when it is not one.
 bool read_report(const std::string& path, std::map<std::string, std::vector<double>>& stages,
-                 std::map<std::string, double>& document, std::string& error) {
+                 std::map<std::string, double>& document, std::string& stopped_at, std::string& error) {
   // Keep only the two small top-level objects: the benchmark's own RSS must stay small, since a
   // spawned child's ru_maxrss starts from it.
   std::ifstream in(path);
@@ -44,10 +44,22 @@ bool read_report(const std::string& path, std::map<std::string, std::vector<doub
   if (auto t = report.find("timing_ms"); t != report.end() && t->is_object())
     for (const auto& [stage, ms] : t->items())
       if (ms.is_number()) stages[stage].push_back(ms.get<double>());
-  if (auto d = report.find("document"); d != report.end() && d->is_object())
-    for (const auto& [key, value] : d->items())
+  if (auto d = report.find("document"); d != report.end() && d->is_object()) {
+    for (const auto& [key, value] : d->items()) {
       if (value.is_number()) document[key] = value.get<double>();
+      else if (key == "stopped_at" && value.is_string()) stopped_at = value.get<std::string>();
+    }
+  }
   return true;
+}
+
+/// The per-stage summaries of the report runs, in pipeline order.
+void set_stages(const std::map<std::string, std::vector<double>>& stages, CaseResult& out) {
+  for (const auto& [stage, values] : stages) {
+    out.stages_ms_[stage] = summarize(values);
+    out.stage_order_.push_back(stage);
+  }
+  out.stage_order_ = pipeline_order(out.stage_order_);
 }
 
 }  // namespace
@@ -92,17 +104,13 @@ CaseResult measure_case(const Case& c, const BenchConfig& config) {
     if (!r.ok()) {
       out.error_ = failure("vecsym", r);
       out.timed_out_ = r.timed_out_;
-    } else if (read_report(report_path, stages, out.document_, out.error_) && stages.count("total") &&
+    } else if (read_report(report_path, stages, out.document_, out.stopped_at_, out.error_) && stages.count("total") &&
                stages["total"].size() == outside.size() + 1) {
       outside.push_back(r.wall_ms_ - stages["total"].back());
     }
   }
   out.outside_ms_ = summarize(outside);
-  for (auto& [stage, values] : stages) {
-    out.stages_ms_[stage] = summarize(values);
-    out.stage_order_.push_back(stage);
-  }
-  out.stage_order_ = pipeline_order(out.stage_order_);
+  set_stages(stages, out);
 
   // Timed runs, vecsym and inkex alternating so that drifting load hits both alike.
   std::vector<double> wall, cpu, inkex;
@@ -134,6 +142,28 @@ CaseResult measure_case(const Case& c, const BenchConfig& config) {
   out.cpu_ms_ = summarize(cpu);
   if (config.inkex_ && inkex_error.empty()) out.inkex_ms_ = summarize(inkex);
   if (!inkex_error.empty()) out.error_ += (out.error_.empty() ? "" : "; ") + inkex_error;
+  return out;
+}
+
+CaseResult measure_once(const Case& c, const BenchConfig& config) {
+  CaseResult out;
+  std::error_code ec;
+  out.file_kb_ = static_cast<double>(std::filesystem::file_size(c.path_, ec)) / 1024.0;
+  const std::string report_path = config.scratch_dir_ + "/report.json";
+  const ProcessResult r = run_process({detect_argv(config, c, true), {}, report_path, config.timeout_});
+  if (!r.ok()) {
+    out.error_ = failure("vecsym", r);
+    out.timed_out_ = r.timed_out_;
+    return out;
+  }
+  std::map<std::string, std::vector<double>> stages;
+  if (!read_report(report_path, stages, out.document_, out.stopped_at_, out.error_)) return out;
+  out.wall_ms_ = summarize({r.wall_ms_});
+  out.cpu_ms_ = summarize({r.cpu_ms_});
+  out.max_rss_mb_ = r.max_rss_mb_;
+  set_stages(stages, out);
+  if (auto total = out.stages_ms_.find("total"); total != out.stages_ms_.end())
+    out.outside_ms_ = summarize({r.wall_ms_ - total->second.median_});
   return out;
 }
 

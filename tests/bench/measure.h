@@ -40,6 +40,7 @@ struct CaseResult {
   std::vector<std::string> stage_order_;       ///< keys of stages_ms_ in pipeline order
   Summary outside_ms_;                         ///< per --timing run: its wall time − its "total"
   std::map<std::string, double> document_;     ///< numbers of the report's "document"
+  std::string stopped_at_;                     ///< document.stopped_at: the stage the time limit cut
   std::optional<Summary> inkex_ms_;            ///< the no-op effect, when run
   std::string error_;                          ///< empty when every run succeeded
   bool timed_out_ = false;
@@ -51,6 +52,17 @@ std::vector<std::string> detect_argv(const BenchConfig& config, const Case& c, b
 
 /// Run every measurement of one case.
 CaseResult measure_case(const Case& c, const BenchConfig& config);
+
+/// One `--timing` run of a case, for series of many files: its wall and CPU time, RSS, stage
+/// times and report counts (config's runs, stage runs and inkex are not used).
+CaseResult measure_once(const Case& c, const BenchConfig& config);
+
+/// A case and what was measured on it, as the tables print it.
+struct Row {
+  Case case_;
+  CaseResult result_;
+  bool skipped_ = false;
+};
 
 /// Pipeline order for stage names (docs/design.md "Pipeline"); names not listed follow alphabetically.
 std::vector<std::string> pipeline_order(std::vector<std::string> stages);

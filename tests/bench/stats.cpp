@@ -18,6 +18,14 @@ Summary summarize(std::vector<double> values) {
   return s;
 }
 
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double rank = std::ceil(p / 100.0 * static_cast<double>(values.size()));
+  const std::size_t i = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(values.size()))) - 1;
+  return values[i];
+}
+
 std::optional<LogLogFit> log_log_slope(const std::vector<double>& x, const std::vector<double>& y, double lo,
                                     double hi) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;

@@ -13,6 +13,10 @@ struct Summary {
 /// Median (mean of the middle two for an even count), min and max; count 0 for no values.
 Summary summarize(std::vector<double> values);
 
+/// The p-th percentile (0 < p <= 100) by nearest rank: the smallest value with at least p% of the
+/// values at or below it; 0 for no values.
+double percentile(std::vector<double> values, double p);
+
 struct LogLogFit {
   double slope_ = 0.0;
   double x_min_ = 0.0, x_max_ = 0.0;  ///< range of the points used

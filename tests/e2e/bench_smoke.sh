@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # CI smoke run of the benchmark (docs/performance.md): builds vecsym_bench and runs it once with --quick
-# (N <= 100, one run each). Asserts nothing about time: only that it exits 0 and prints its tables.
+# (N <= 100, 5 real drawings, stars N <= 8, one run each). Asserts nothing about time: only that it
+# exits 0 and prints its tables.
 # Arguments (tests/CMakeLists.txt): VECSYM_EXE SOURCE_DIR WORK_DIR
 set -euo pipefail
 exe=$1 work=$3
@@ -20,7 +21,9 @@ if [ "$rc" -ne 0 ]; then
   exit 1
 fi
 cat "$work/table.txt"
-for heading in "median ms" "Stage times" "Log-log slope" "Targets"; do
+headings=("median ms" "Stage times" "Log-log slope" "Star series" "Targets")
+command -v dpkg >/dev/null && dpkg -L openclipart-svg >/dev/null 2>&1 && headings+=("Real-drawing series" "slowest")
+for heading in "${headings[@]}"; do
   grep -q "$heading" "$work/table.txt" || { echo "bench_smoke: no '$heading' in the output" >&2; exit 1; }
 done
 grep -q "gen N=100 defaults" "$work/table.txt" || { echo "bench_smoke: no N=100 row" >&2; exit 1; }
