@@ -209,22 +209,46 @@ std::vector<Point> element_points(const Samples& samples, const Element& e, int 
   return out;
 }
 
-/// Root-mean-square distance from each of `from` to its nearest point of `to`; fills `nearest`.
+/// Root-mean-square distance from each of `from` to its nearest point of `to` (of equally near
+/// ones, the first in `to`); fills `nearest`. `to` is sorted by x once and each query scans out
+/// from its own x until the x gap alone exceeds the best distance: the same nearest points as
+/// comparing every pair, in about n log n instead of n² (two densified elements of a few
+/// thousand points each made this loop the largest cost of element growing on big drawings).
 double nearest_rms(const std::vector<Point>& from, const std::vector<Point>& to, std::vector<Point>* nearest) {
   double sum = 0.0;
   if (nearest) nearest->clear();
+  std::vector<std::size_t> by_x(to.size());
+  std::iota(by_x.begin(), by_x.end(), std::size_t(0));
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) {
+    return to[a][Geom::X] < to[b][Geom::X] || (to[a][Geom::X] == to[b][Geom::X] && a < b);
+  });
+  std::vector<double> xs(to.size());
+  for (std::size_t k = 0; k < by_x.size(); ++k) xs[k] = to[by_x[k]][Geom::X];
   for (const Point& p : from) {
     double best = std::numeric_limits<double>::infinity();
-    Point at = p;
-    for (const Point& q : to) {
-      const double d = Geom::distanceSq(p, q);
-      if (d < best) {
+    std::size_t best_index = to.size();
+    auto consider = [&](std::size_t k) {
+      const std::size_t i = by_x[k];
+      const double d = Geom::distanceSq(p, to[i]);
+      if (d < best || (d == best && i < best_index)) {
         best = d;
-        at = q;
+        best_index = i;
       }
+    };
+    const std::size_t start = std::size_t(std::lower_bound(xs.begin(), xs.end(), p[Geom::X]) - xs.begin());
+    // dx² ≤ distanceSq in floating point too, so a point past dx² > best is never nearer.
+    for (std::size_t k = start; k < xs.size(); ++k) {
+      const double dx = xs[k] - p[Geom::X];
+      if (dx * dx > best) break;
+      consider(k);
+    }
+    for (std::size_t k = start; k-- > 0;) {
+      const double dx = p[Geom::X] - xs[k];
+      if (dx * dx > best) break;
+      consider(k);
     }
     sum += best;
-    if (nearest) nearest->push_back(at);
+    if (nearest) nearest->push_back(best_index < to.size() ? to[best_index] : p);
   }
   return from.empty() ? std::numeric_limits<double>::infinity() : std::sqrt(sum / double(from.size()));
 }

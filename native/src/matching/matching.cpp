@@ -117,6 +117,10 @@ class Matcher {
                             : SIZE_MAX;
     parallel_for_chunks(sources.size(), kChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
       if (done[c]) return;
+      // Room for every candidate of every source: growing by doubling copied each chunk's
+      // matches several times into fresh pages (a tenth of matching); pages never written are
+      // never touched, so the peak RSS does not grow.
+      found[c].reserve((end - begin) * std::size_t(candidates_) * 2);
       for (std::size_t k = begin; k < end; ++k) {
         // Out of time: the sources not yet matched are left out (the pipeline names the stage).
         if ((k - begin) % kDeadlineStride == 0 && o_.deadline_.expired()) return;
