@@ -135,18 +135,26 @@ TEST_CASE("a ring of twelve: one rotation of order 12 over all of them, also wit
 
 TEST_CASE("regular polygons and star polygons: order N and its N axes as D_N, nothing else",
           "[symmetry-structure]") {
-  struct Case { int n, k; bool clones; };
-  // Polygons while their corners turn by more than SampleOptions::corner_angle_ (10°: N < 36);
-  // stars {N/k} with sharp spikes up to N = 120.
-  const Case cases[] = {{3, 1, false}, {5, 2, false}, {6, 1, true}, {8, 3, false}, {12, 5, true},
-                        {25, 1, false}, {31, 7, false}, {30, 1, true}, {48, 17, true}, {61, 30, false},
-                        {97, 48, false}, {120, 49, false}};
+  using vecsym::testing::StarDrawing;
+  struct Case { int n, k; StarDrawing drawing; };
+  // Polygons up to N = 120, whose corners turn by 3° (within the tolerance of a circle but for
+  // the corners); stars {N/k} with sharp spikes up to N = 120; as one path, as separate edges
+  // (straight strokes: no curvature to match) and as clones.
+  const Case cases[] = {
+      {3, 1, StarDrawing::kOnePath},   {5, 2, StarDrawing::kOnePath},  {6, 1, StarDrawing::kClones},
+      {8, 3, StarDrawing::kOnePath},   {12, 5, StarDrawing::kClones},  {25, 1, StarDrawing::kOnePath},
+      {31, 7, StarDrawing::kOnePath},  {30, 1, StarDrawing::kClones},  {48, 17, StarDrawing::kClones},
+      {61, 30, StarDrawing::kOnePath}, {97, 48, StarDrawing::kOnePath}, {120, 49, StarDrawing::kOnePath},
+      {120, 59, StarDrawing::kOnePath}, {72, 1, StarDrawing::kOnePath}, {120, 1, StarDrawing::kOnePath},
+      {4, 1, StarDrawing::kEdges},     {7, 3, StarDrawing::kEdges},    {36, 1, StarDrawing::kEdges},
+      {97, 48, StarDrawing::kEdges},   {120, 1, StarDrawing::kEdges}};
+  const char* const kDrawing[] = {"one path", "edges", "clones"};
   for (const Case& c : cases) {
-    INFO("{" << c.n << "/" << c.k << "}" << (c.clones ? " as clones" : " as one path"));
+    INFO("{" << c.n << "/" << c.k << "} as " << kDrawing[int(c.drawing)]);
     const auto start = std::chrono::steady_clock::now();
-    const Detection d = run_detect(star_svg(c.n, c.k, Point(500, 500), 400, 0.2, c.clones));
+    const Detection d = run_detect(star_svg(c.n, c.k, Point(500, 500), 400, 0.2, c.drawing));
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    WARN("{" << c.n << "/" << c.k << "}" << (c.clones ? " clones" : "") << ": " << ms << " ms, "
+    WARN("{" << c.n << "/" << c.k << "} " << kDrawing[int(c.drawing)] << ": " << ms << " ms, "
              << d.symmetries_.size() << " symmetries");
     INFO(describe(d));
     REQUIRE(d.symmetries_.size() == 1);

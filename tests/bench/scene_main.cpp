@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
   if (argc >= 4 && argc <= 5 && std::strcmp(argv[1], "--star") == 0 && std::atoi(argv[2]) >= 3 &&
       std::atoi(argv[3]) >= 1) {
     const std::string svg =
-        vecsym::testing::star_svg(std::atoi(argv[2]), std::atoi(argv[3]), vecsym::Point(500, 500), 400, 0.2, false);
+        vecsym::testing::star_svg(std::atoi(argv[2]), std::atoi(argv[3]), vecsym::Point(500, 500), 400, 0.2,
+                                  vecsym::testing::StarDrawing::kOnePath);
     return write(svg, argc == 5 ? argv[4] : nullptr);
   }
   if (argc < 2 || argc > 3 || std::atoi(argv[1]) <= 0) {

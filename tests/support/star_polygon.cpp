@@ -1,4 +1,4 @@
-// star_svg(): regular star polygons {n/k} as one path or as <use> clones of one spike.
+// star_svg(): regular star polygons {n/k} as one path, as separate edges or as <use> clones of one spike.
 #include "support/star_polygon.h"
 
 #include <algorithm>
@@ -8,14 +8,14 @@
 
 namespace vecsym::testing {
 
-std::string star_svg(int n, int k, Point c, double r, double turn, bool clones) {
+std::string star_svg(int n, int k, Point c, double r, double turn, StarDrawing drawing) {
   auto corner = [&](int i) {
     const double a = turn + 2 * kPi * double(i) * k / n;
     return c + r * Point(std::cos(a), std::sin(a));
   };
   std::string body;
   char buf[200];
-  if (clones) {  // one spike (half edge, corner, half edge) in <defs>, turned by <use> clones
+  if (drawing == StarDrawing::kClones) {  // one spike (half edge, corner, half edge) in <defs>, turned by <use> clones
     const Point a = 0.5 * (corner(-1) + corner(0)), b = corner(0), e = 0.5 * (corner(0) + corner(1));
     std::snprintf(buf, sizeof buf, "<defs><path id=\"spike\" d=\"M %.6f %.6f L %.6f %.6f L %.6f %.6f\"/></defs>\n",
                   a[0], a[1], b[0], b[1], e[0], e[1]);
@@ -23,6 +23,12 @@ std::string star_svg(int n, int k, Point c, double r, double turn, bool clones) 
     for (int i = 0; i < n; ++i) {
       std::snprintf(buf, sizeof buf, "<use xlink:href=\"#spike\" transform=\"rotate(%.9f %.6f %.6f)\"/>\n",
                     360.0 * double(i) * k / n, c[0], c[1]);
+      body += buf;
+    }
+  } else if (drawing == StarDrawing::kEdges) {
+    for (int i = 0; i < n; ++i) {
+      const Point a = corner(i), b = corner(i + 1);
+      std::snprintf(buf, sizeof buf, "<path d=\"M %.6f %.6f L %.6f %.6f\"/>\n", a[0], a[1], b[0], b[1]);
       body += buf;
     }
   } else {
