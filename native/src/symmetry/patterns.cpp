@@ -408,7 +408,9 @@ std::string wallpaper_name(const std::vector<Iso>& group, const std::vector<Iso>
   }
   // Orders 1 and 2: mirror or glide per axis direction.
   std::vector<std::pair<double, bool>> directions;
-  for (const auto& [a, m] : axes) {
+  for (const auto& axis : axes) {  // not a structured binding: clang 14 cannot capture one
+    const double a = axis.first;
+    const bool m = axis.second;
     auto it = std::find_if(directions.begin(), directions.end(), [&](const auto& d) { return parallel(d.first, a, kPi, 0.05); });
     if (it == directions.end()) {
       directions.push_back({a, m});
