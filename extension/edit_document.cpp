@@ -17,6 +17,10 @@ Expected<int> edit_document(pugi::xml_document& xml, const std::vector<std::stri
       if (!e.movable_)
         return Error{"element " + e.id_ + " of arrangement " + arrangements[p.arrangement_].id_ +
                      " shares its nodes with other elements and cannot move on its own"};
+  // The dialog's opening values move nothing: the document stays as it was, byte for byte, so
+  // that live preview shows it unchanged until a value changes.
+  const EditOptions& e = options.edit_;
+  if (e.slide_ == 0.0 && e.spacing_ == 1.0 && e.scale_ == 1.0) return static_cast<int>(picked.size());
   for (const Picked& p : picked) {
     const RecordArrangement& a = arrangements[p.arrangement_];
     EditOptions o = options.edit_;

@@ -113,6 +113,22 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
   auto label = [&](pugi::xml_node n, const std::string& text) {
     n.append_attribute(ctx.inkscape("label").c_str()).set_value(text.c_str());
   };
+  // A bold sans-serif text at `at`, of font size `em` stroke widths, labelled and linked to what
+  // it shows; `centred`: centred on `at` instead of starting there.
+  auto text_at = [&](Point at, double em, Rgba colour, const std::string& id_base, const std::string& content,
+                     const std::string& name, const std::string& shows, bool centred = false) {
+    pugi::xml_node t = ctx.add_svg_child(layer, "text", id_base);
+    t.append_attribute("x").set_value(format_number(at[0]).c_str());
+    t.append_attribute("y").set_value(format_number(at[1]).c_str());
+    t.append_attribute("style").set_value(("font-size:" + format_number(em * w) + "px;text-anchor:" +
+                                           (centred ? "middle" : "start") +
+                                           ";font-family:sans-serif;font-weight:bold;fill:" + css_colour(colour) +
+                                           ";fill-opacity:" + format_number(colour_alpha(colour)) + ";stroke:none")
+                                              .c_str());
+    t.text().set(content.c_str());
+    label(t, name);
+    ctx.set(t, tag::kShows, shows);
+  };
 
   // Arrangement paths, dashed, in the colour of their first element's class.
   for (const auto& a : d.arrangements_) {
@@ -142,7 +158,23 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
     ctx.set(p, tag::kPairs, join(pairs, ";"));
     ctx.set(p, tag::kUnwarped, a.unwarped_ ? "true" : "false");
     ctx.set(p, tag::kMergedFrom, join(a.merged_from_));
+    ctx.set(p, tag::kConfidence, format_number(a.confidence_));
     ++items;
+    // The elements numbered in path order, and the arrangement's caption at the path's start.
+    const Rgba colour = class_colour(first_class);
+    for (std::size_t k = 0; k < a.elements_.size(); ++k) {
+      if (a.elements_[k] >= elements.size()) continue;
+      const std::string n = std::to_string(k + 1);
+      text_at(elements[a.elements_[k]].centroid_ + Point(3 * w, -3 * w), 7, colour, "vecsym-" + a.id_ + "-n" + n, n,
+              "Element " + n + " of " + a.id_, a.id_);
+    }
+    // The caption centred below the arrangement (its path and its elements' boxes).
+    Geom::OptRect extent = a.path_.boundsFast();
+    for (std::size_t e : a.elements_)
+      if (e < elements.size()) extent.unionWith(elements[e].bbox_);
+    if (extent)
+      text_at(Point(extent->midpoint()[0], extent->bottom() + 9 * w), 7, colour, "vecsym-" + a.id_ + "-caption",
+              a.id_ + " · " + arrangement_caption(a, d.elements_), "Caption of " + a.id_, a.id_, true);
   }
 
   // One mark per element at its centroid, holding the element's record.
@@ -257,17 +289,9 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
     }
     ctx.set(p, tag::kScore, format_number(s.score_));
     ++items;
-    if (!mark.empty()) {  // the order beside the centre ("×12", "D6")
-      pugi::xml_node t = ctx.add_svg_child(layer, "text", "vecsym-" + sid + "-order");
-      t.append_attribute("x").set_value(format_number(s.center_[0] + 6 * w).c_str());
-      t.append_attribute("y").set_value(format_number(s.center_[1] - 6 * w).c_str());
-      t.append_attribute("style").set_value(("font-size:" + format_number(14 * w) +
-                                             "px;font-family:sans-serif;font-weight:bold;fill:" +
-                                             css_colour(options.symmetry_colour_) + ";stroke:none").c_str());
-      t.text().set(mark.c_str());
-      label(t, "Order of " + sid);
-      ctx.set(t, tag::kShows, sid);
-    }
+    if (!mark.empty())  // the order beside the centre ("×12", "D6")
+      text_at(s.center_ + Point(6 * w, -6 * w), 14, options.symmetry_colour_, "vecsym-" + sid + "-order", mark,
+              "Order of " + sid, sid);
   }
   // Periodic patterns: the lattice's vectors at one cell, the cell dashed, the group named.
   for (std::size_t i = 0; i < d.patterns_.size(); ++i) {
@@ -302,15 +326,8 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
       label(cell, "Cell of " + pid);
       ctx.set(cell, tag::kShows, pid);
     }
-    pugi::xml_node t = ctx.add_svg_child(layer, "text", "vecsym-" + pid + "-group");
-    t.append_attribute("x").set_value(format_number(o[0] + 4 * w).c_str());
-    t.append_attribute("y").set_value(format_number(o[1] - 4 * w).c_str());
-    t.append_attribute("style").set_value(("font-size:" + format_number(16 * w) +
-                                           "px;font-family:sans-serif;font-weight:bold;fill:" +
-                                           css_colour(options.symmetry_colour_) + ";stroke:none").c_str());
-    t.text().set(pat.group_.c_str());
-    label(t, "Group of " + pid);
-    ctx.set(t, tag::kShows, pid);
+    text_at(o + Point(4 * w, -4 * w), 16, options.symmetry_colour_, "vecsym-" + pid + "-group", pat.group_,
+            "Group of " + pid, pid);
   }
   return items;
 }

@@ -118,11 +118,6 @@ pugi::xml_node wrap(pugi::xml_node first, pugi::xml_node last, TagContext& ctx,
   return group;
 }
 
-std::string spacing_text(const Arrangement& a) {
-  if (a.rule_ == SpacingRule::kProportional) return "spacing " + format_number(a.spacing_) + " × size";
-  return "spacing " + format_number(a.spacing_);
-}
-
 }  // namespace
 
 bool styles_depend_on_structure(pugi::xml_node root) {
@@ -245,8 +240,7 @@ TagSummary tag_document(pugi::xml_document& xml, const Detection& d, const TagOp
     });
     if (!consecutive_siblings(groups)) continue;
     pugi::xml_node g = wrap(groups.front(), groups.back(), ctx, "vecsym-" + a.id_);
-    std::string label = "Arrangement " + a.id_ + " · " + std::to_string(a.elements_.size()) +
-                        " elements · " + spacing_text(a);
+    std::string label = "Arrangement " + a.id_ + " · " + arrangement_caption(a, d.elements_);
     g.append_attribute(ctx.inkscape("label").c_str()).set_value(label.c_str());
     ctx.set(g, tag::kRole, tag::kRoleArrangement);
     ctx.set(g, tag::kArrangement, a.id_);

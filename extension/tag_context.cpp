@@ -1,6 +1,9 @@
 // Shared state of the SVG writers (tag_context.h).
 #include "tag_context.h"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "tag_schema.h"
 #include "vecsym/document.h"
 
@@ -62,6 +65,25 @@ std::string TagContext::ensure_id(pugi::xml_node node) {
   a.set_value(id.c_str());
   set(node, tag::kAddedId, had_empty ? "empty" : "1");
   return id;
+}
+
+std::string arrangement_caption(const Arrangement& a, const Elements& elements) {
+  const bool groups = std::all_of(a.elements_.begin(), a.elements_.end(), [&](std::size_t e) {
+    return e < elements.elements_.size() && !elements.elements_[e].members_.empty();
+  });
+  // As a designer reads a length: about three significant digits, no exponent.
+  const double v = std::abs(a.spacing_);
+  char spacing[32];
+  std::snprintf(spacing, sizeof spacing, v >= 100 ? "%.0f" : v >= 10 ? "%.1f" : "%.2f", a.spacing_);
+  std::string number = spacing;
+  if (number.find('.') != std::string::npos) {  // 20.0 reads 20, 1.50 reads 1.5
+    number.erase(number.find_last_not_of('0') + 1);
+    if (number.back() == '.') number.pop_back();
+  }
+  std::string text =
+      std::to_string(a.elements_.size()) + (groups ? " groups" : " elements") + " · spacing " + number;
+  if (a.rule_ == SpacingRule::kProportional) text += " × size";
+  return text;
 }
 
 }  // namespace vecsym

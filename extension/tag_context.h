@@ -50,4 +50,8 @@ class TagContext {
   std::vector<std::optional<ArrangementSlot>> slots_;
 };
 
+/// What an arrangement's label and overlay caption say after its id: "12 elements · spacing
+/// 40.2" ("groups" when every element is a group of symbols, "× size" for proportional spacing).
+std::string arrangement_caption(const Arrangement& arrangement, const Elements& elements);
+
 }  // namespace vecsym

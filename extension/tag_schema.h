@@ -14,7 +14,8 @@
 ///   item per finding, each with `shows` = the id of what it shows. The overlay items hold the full
 ///   record that Edit/Brush need without detecting again:
 ///     arrangement path: arrangement, kind, path, elements, positions, closed, spacing-rule,
-///       spacing, scale-step, mirrored, pairs, unwarped, merged-from;
+///       spacing, scale-step, mirrored, pairs, unwarped, merged-from, confidence; then one text
+///       per element (its number along the path) and a caption, each with shows = the arrangement;
 ///     element mark: element, class, arrangement, position, centroid, frame, transform, sources,
 ///       length, bbox;
 ///     symmetry item: symmetry, type, axis-point, axis-direction, center, angle, order, factor,
@@ -52,6 +53,7 @@ constexpr const char* kMirrored = "mirrored";
 constexpr const char* kPairs = "pairs";
 constexpr const char* kUnwarped = "unwarped";
 constexpr const char* kMergedFrom = "merged-from";
+constexpr const char* kConfidence = "confidence";
 
 // Element record.
 constexpr const char* kPosition = "position";

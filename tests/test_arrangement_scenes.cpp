@@ -11,6 +11,7 @@
 #include <map>
 
 #include "support/scene_table.h"
+#include "support/scenes_clutter.h"
 #include "support/scenes_limits.h"
 #include "support/scenes_offset.h"
 
@@ -165,6 +166,23 @@ TEST_CASE("arrangements end to end on generated scenes") {
   }
   CHECK(false_total * 10 <= scenes);
   CHECK(worst <= 0.01);
+}
+
+// The same categories among harder distractors (scenes_clutter.h): congruent decoys at random
+// poses, a second class of a similar size and clutter beside each step of the path. A false
+// arrangement costs more than a missed one: F1 at least 0.95 per category.
+TEST_CASE("arrangements among congruent decoys and a similar class with clutter beside the path", "[evaluation]") {
+  std::printf("arrangements among harder distractors (%d scenes per category)\n", kScenes);
+  std::printf("category              truth  recovered  false     F1   (every chain: false     F1)\n");
+  for (const auto& [name, make] : makers()) {
+    const SceneCategory category = cluttered_category(name, make);
+    const CategoryTally t = run_category(category);
+    const CategoryTally all = run_category(category, [](DetectOptions& o) { o.arrangement_.min_confidence_ = 0.0; });
+    std::printf("%-20s %6d %8.1f%% %6d %6.3f %20d %6.3f\n", name.c_str(), t.truth_, 100.0 * t.recall(), t.false_,
+                arrangement_f1(t), all.false_, arrangement_f1(all));
+    INFO(name);
+    CHECK(arrangement_f1(t) >= 0.95);
+  }
 }
 
 // The comparison, the complete table in one run: every category above and every category past

@@ -249,3 +249,28 @@ TEST_CASE("without symmetries the report is the default one less its symmetries"
     CHECK(b[key] == a[key]);
   }
 }
+
+TEST_CASE("edit as a live preview: the document on disk stays as it was and every run starts from it") {
+  // Inkscape's live preview runs the extension on a copy of the document each time a parameter
+  // changes and, when the dialog is cancelled, shows the document it kept. What the executable
+  // must give it: the file it reads is never written, a run carries nothing over from the run
+  // before, and the dialog's opening values (no slide, spacing 1, scale 1) change nothing.
+  const std::string leaves = std::string(VECSYM_TEST_DATA) + "/examples/leaves.svg";
+  Run detected = run("detect '" + leaves + "'");
+  REQUIRE(detected.code_ == 0);
+  const fs::path doc = write_file("preview.svg", detected.out_);
+  const std::string edit = "edit --id=leaf1 --slide-unit=user ";
+  Run first = run(edit + "--spacing=1.4 --slide=0 --scale=1 " + q(doc));
+  Run second = run(edit + "--spacing=0.8 --slide=12 --scale=1.1 " + q(doc));
+  Run fresh = run(edit + "--spacing=0.8 --slide=12 --scale=1.1 " + q(doc));
+  Run opening = run(edit + "--spacing=1 --slide=0 --scale=1 " + q(doc));
+  for (const Run* r : {&first, &second, &fresh, &opening}) {
+    CHECK(r->code_ == 0);
+    CHECK(r->err_.empty());
+  }
+  CHECK(first.out_ != detected.out_);
+  CHECK(second.out_ != first.out_);
+  CHECK(second.out_ == fresh.out_);
+  CHECK(read_file(doc) == detected.out_);
+  CHECK(opening.out_ == detected.out_);
+}

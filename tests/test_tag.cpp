@@ -2,6 +2,8 @@
 // invariants of docs/design.md "SVG written back" are checked independently of detection quality.
 #include <catch2/catch.hpp>
 
+#include <map>
+
 #include <set>
 
 #include "clear.h"
@@ -193,10 +195,12 @@ TEST_CASE("the overlay is one locked layer, drawn last, items naming what they s
   CHECK(std::string(overlay.attribute("sodipodi:insensitive").value()) == "true");
   CHECK(std::string(overlay.attribute("inkscape:label").value()) == "vecsym detections");
   std::multiset<std::string> shown;
-  std::string order_label;  // the text beside a rotation centre, which names no finding of its own
+  // Texts name no finding of their own: the order beside a rotation centre, an arrangement's
+  // element numbers and caption.
+  std::map<std::string, std::string> texts;
   for (auto item : overlay.children()) {
     if (std::string(item.name()) == "text") {
-      order_label += item.text().get();
+      texts[item.attribute("vecsym:shows").value()] += std::string(item.text().get()) + "|";
       continue;
     }
     shown.insert(item.attribute("vecsym:shows").value());
@@ -221,7 +225,8 @@ TEST_CASE("the overlay is one locked layer, drawn last, items naming what they s
   CHECK(std::string(axis.attribute("d").value()).rfind("M 35 ", 0) == 0);
   auto rot = overlay.find_child_by_attribute("vecsym:shows", "s2");
   CHECK(std::string(rot.attribute("vecsym:order").value()) == "4");
-  CHECK(order_label == "\u00d74");
+  CHECK(texts["s2"] == "\u00d74|");
+  CHECK(texts["a1"] == "1|2|3|a1 \u00b7 3 elements \u00b7 spacing 20|");
 }
 
 TEST_CASE("ids are unique and never collide with existing ones") {

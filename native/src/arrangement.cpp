@@ -185,7 +185,7 @@ Arrangement build_arrangement(const std::vector<Item>& units, bool closed, const
 }  // namespace arrangement_detail
 
 std::vector<Arrangement> find_arrangements(const Elements& elements, const ArrangementOptions& options,
-                                           double scene_size) {
+                                           double scene_size, const Samples* samples) {
   using namespace arrangement_detail;
   std::vector<Arrangement> found;
   std::vector<bool> consumed(elements.elements_.size(), false);
@@ -239,6 +239,7 @@ std::vector<Arrangement> find_arrangements(const Elements& elements, const Arran
   }
   for (std::size_t k = 0; k < found.size(); ++k) found[k].id_ = "a" + std::to_string(k + 1);
   const std::size_t next_id = found.size();
+  if (samples) rate_arrangements(found, elements, *samples, options);  // only confident fragments merge
   if (options.merge_paths_ && !options.deadline_.expired()) found = merge_arrangements(std::move(found), elements, options, next_id);
   return found;
 }

@@ -9,6 +9,9 @@
 namespace vecsym::arrangement_detail {
 namespace {
 
+/// Two arrangements whose mean steps differ by more than this ratio are not one row (§4.7).
+constexpr double kMergeSpacingRatio = 2.0;
+
 double mean_step(const std::vector<Point>& p) {
   if (p.size() < 2) return 0.0;
   double s = 0.0;
@@ -76,6 +79,8 @@ std::vector<Arrangement> merge_arrangements(std::vector<Arrangement> arrangement
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       if (class_of(i) == class_of(j)) continue;  // one class along two paths stays two arrangements
+      // One designed row has one rhythm: a chain stepping several times as far is another one.
+      if (std::max(spacing[i], spacing[j]) > kMergeSpacingRatio * std::min(spacing[i], spacing[j])) continue;
       const double s = std::max(spacing[i], spacing[j]);
       Geom::Rect grown = box[i];
       grown.expandBy(s);

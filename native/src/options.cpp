@@ -107,6 +107,8 @@ void visit_all(Options& o, Visit&& v) {
                &o.arrangement_.cluster_window_});
   v(OptionInfo{"spacing-tolerance", "relative tolerance on spacing", &o.arrangement_.distance_tolerance_});
   v(OptionInfo{"min-elements", "fewest elements in an arrangement", &o.arrangement_.min_elements_});
+  v(OptionInfo{"min-confidence", "least evidence (0..1) for an arrangement to be reported: steady spacing and scale step, smooth turning, no stacked copies, no unrelated art crossed",
+               &o.arrangement_.min_confidence_});
   v(OptionInfo{"scale-tolerance", "relative tolerance on scale steps", &o.arrangement_.scale_tolerance_});
   v(OptionInfo{"max-turn", "largest turn in degrees between steps of a path", &o.arrangement_.max_turn_deg_});
   v(OptionInfo{"max-turn-change", "largest change of turn in degrees between consecutive steps",

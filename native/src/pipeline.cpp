@@ -106,12 +106,14 @@ Detection detect(const Document& document, const DetectOptions& options) {
     if (options.arrangement_.hierarchy_) add_groups(d.elements_, options.arrangement_);
     clock.lap("elements");
     if (options.arrangements_ && go_on("arrangements")) {
-      d.arrangements_ = find_arrangements(d.elements_, limited.arrangement_, d.scene_.size_);
+      d.arrangements_ = find_arrangements(d.elements_, limited.arrangement_, d.scene_.size_, &d.samples_);
+      rate_arrangements(d.arrangements_, d.elements_, d.samples_, limited.arrangement_);
       if (deadline.expired()) d.stopped_at_ = "arrangements";  // cut short inside the stage
       clock.lap("arrangements");
     }
     if (options.arrangements_ && options.unwarping_ && go_on("unwarp")) {
       detect_unwarped(d, limited, deadline);
+      rate_arrangements(d.arrangements_, d.elements_, d.samples_, limited.arrangement_);
       clock.lap("unwarp");
     }
   }

@@ -142,7 +142,8 @@ json arrangement_json(const Arrangement& a) {
           {"path", a.path_.empty() ? std::string() : write_path_data(Geom::PathVector(a.path_), 8)},
           {"unwarped", a.unwarped_},
           {"merged_from", merged},
-          {"glide", a.glide_}};
+          {"glide", a.glide_},
+          {"confidence", clean(a.confidence_)}};
 }
 
 }  // namespace

@@ -114,6 +114,7 @@ std::string GeneratedScene::new_id(const char* prefix) { return std::string(pref
 std::vector<int> GeneratedScene::place(const Motif& m, const std::vector<Affine>& transforms, Encoding encoding,
                                        int group, const std::string& style) {
   std::vector<int> ids;
+  last_motif_ = m.name_;
   Rng rng(jitter_seed_ + next_id_ * 7919);
   const Point local_centroid = curve_centroid(m.paths_);
   std::string motif_def_id;

@@ -84,6 +84,7 @@ struct GeneratedScene {
   std::vector<TruthSymmetry> symmetries_;
   std::vector<TruthArrangement> arrangements_;
   double size_ = 1000.0;       ///< nominal canvas size (the real scene_size comes from detection)
+  std::string last_motif_;     ///< name of the motif place() placed last
 
   /// Add instances of a motif; returns the indices of the new truth elements.
   std::vector<int> place(const Motif& m, const std::vector<Affine>& transforms, Encoding encoding,

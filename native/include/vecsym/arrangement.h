@@ -36,6 +36,8 @@ struct Arrangement {
   /// Past §4.5 (its future work): mirrored elements alternating sides along the path, found
   /// through glide phantoms; path_ is the glide axis between the two sides.
   bool glide_ = false;
+  /// Evidence that a designer laid the elements out this way, 0..1 (rate_arrangements()).
+  double confidence_ = 1.0;
 };
 
 struct ArrangementOptions {
@@ -86,6 +88,9 @@ struct ArrangementOptions {
   /// A group's members are each other's nearest partners by this margin: the partner is nearer
   /// than this fraction of the next candidate (default 0.6).
   double group_margin_ = 0.6;
+  /// Arrangements whose evidence (rate_arrangements()) is below this are not reported (default
+  /// 0.5; 0 reports every chain found).
+  double min_confidence_ = 0.5;
   /// Arrangement finding stops at the next class or cluster once this has passed (default: no
   /// limit); the pipeline sets it from DetectOptions::time_limit_.
   Deadline deadline_;
@@ -110,8 +115,22 @@ void add_groups(Elements& elements, const ArrangementOptions& options = {});
 /// found as two classes.
 void join_mirrored_classes(const Samples& samples, Elements& elements, double tolerance = 0.03);
 
+/// With `samples` (those the elements were found on), the chains are rated (rate_arrangements())
+/// before they are merged (§4.7), so that only confident fragments are joined.
 std::vector<Arrangement> find_arrangements(const Elements& elements,
                                            const ArrangementOptions& options = {},
-                                           double scene_size = 1.0);
+                                           double scene_size = 1.0, const Samples* samples = nullptr);
+
+/// The evidence that each arrangement is one a designer drew (§4.4–4.6 read as tests of a
+/// found chain): every consecutive step keeps the spacing rule (distance, or distance ÷ size)
+/// and the scale step; the elements keep their orientation to the path or on the page; the
+/// path turns smoothly (no zig-zag); consecutive elements do not lie on top of each other
+/// (stacked copies, a drop shadow); the path between two elements crosses no art that belongs
+/// to none of them; no element of the same class outside the arrangement crowds one inside it
+/// (a chain picked out of clusters). Sets confidence_ (the product of the shares that pass each
+/// test, times 1 − 2^−s for s steps: a row of three counts 0.75) and removes the arrangements
+/// below options.min_confidence_.
+void rate_arrangements(std::vector<Arrangement>& arrangements, const Elements& elements,
+                       const Samples& samples, const ArrangementOptions& options = {});
 
 }  // namespace vecsym

@@ -23,4 +23,12 @@ for pair in detected:edit_before edited:edit_after stroke_detected:brush_before 
   $facts --hide-overlay "$tmp/${pair%%:*}.svg" "$tmp/hidden.svg"
   rsvg-convert -b white -w 800 -o "$here/${pair#*:}.png" "$tmp/hidden.svg"
 done
+# Real drawings (Debian's openclipart-svg): a playing card, whose hearts are the only repeats a
+# designer placed; its border, shadow copies and glyphs make no arrangement.
+card=/usr/share/openclipart/svg/recreation/games/cards/bordered/bordered_h_6.svg
+if [ -f "$card" ]; then
+  rsvg-convert -b white -w 400 -o "$here/card_before.png" "$card"
+  "$V" detect "$card" > "$tmp/card.svg"
+  rsvg-convert -b white -w 400 -o "$here/card_after.png" "$tmp/card.svg"
+fi
 rm -rf "$tmp"
