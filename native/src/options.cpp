@@ -94,6 +94,8 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"element-min-fraction", "an element holds more than this fraction of its sequence (paper: 1/3)",
                &o.element_.min_fraction_});
   v(OptionInfo{"element-min-length", "shortest element, fraction of scene size", &o.element_.min_length_});
+  v(OptionInfo{"analytic-shapes", "recognise circles and straight strokes (dots, rings, hatching) as elements, beside curvature matching",
+               &o.analytic_.enabled_});
   v(OptionInfo{"outline-pieces", "let congruent pieces of one closed outline be elements (a star's spikes)",
                &o.element_.outline_pieces_});
   v(OptionInfo{"bridge-gaps", "treat open ends across short gaps as continuous for elements and symmetry patches (paper §5-6)",

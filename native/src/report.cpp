@@ -111,6 +111,7 @@ json element_json(const Scene& scene, const Element& e, std::size_t index) {
                      {"mirrored", e.frame_.mirrored_}}},
           {"sources", sources(scene, e.sources_)}};
   if (!e.members_.empty()) j["members"] = id_list(e.members_, element_id);  // a group (Fig. 13)
+  if (e.analytic_) j["shape"] = e.free_rotation_ ? "circles" : "strokes";    // analytic_shapes.h
   return j;
 }
 

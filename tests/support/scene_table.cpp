@@ -58,6 +58,9 @@ void CategoryTally::add(const ArrangementScore& a, const SymmetryScore& s) {
   truth_ += a.truth_;
   recovered_ += a.recovered_;
   false_ += a.false_;
+  detected_ += a.detected_;
+  elements_truth_ += a.elements_truth_;
+  elements_found_ += a.elements_found_;
   worst_ = std::max(worst_, a.worst_centroid_error_);
   for (int k = 0; k < 4; ++k) {
     symmetry_truth_ += s.truth_[k];

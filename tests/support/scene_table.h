@@ -42,9 +42,14 @@ void dump_scene(const std::string& category, int k, const GeneratedScene& g, con
 struct CategoryTally {
   int scenes_ = 0, truth_ = 0, recovered_ = 0, false_ = 0;
   int symmetry_truth_ = 0, symmetry_recalled_ = 0;
+  int detected_ = 0, elements_truth_ = 0, elements_found_ = 0;
   double worst_ = 0.0;  ///< worst centroid error, fraction of scene size
   void add(const ArrangementScore& a, const SymmetryScore& s);
   double recall() const { return truth_ ? double(recovered_) / truth_ : 1.0; }
+  double element_recall() const { return elements_truth_ ? double(elements_found_) / elements_truth_ : 1.0; }
+  /// Precision: detected arrangements that are not false; F1 of it and recall().
+  double precision() const { return detected_ ? double(detected_ - false_) / detected_ : 1.0; }
+  double f1() const { return recall() + precision() > 0 ? 2 * recall() * precision() / (recall() + precision()) : 0.0; }
   double symmetry_recall() const { return symmetry_truth_ ? double(symmetry_recalled_) / symmetry_truth_ : 1.0; }
 };
 

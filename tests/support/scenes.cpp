@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <2geom/elliptical-arc.h>
 #include <2geom/svg-path-parser.h>
 #include <2geom/svg-path-writer.h>
 #include <2geom/transforms.h>
@@ -52,6 +53,25 @@ Geom::PathVector jittered(const Geom::PathVector& pv, double amount, Rng& rng) {
   return out;
 }
 
+/// A subpath that is a circle made of arcs as `<circle cx=… cy=… r=…`, a single straight segment as
+/// `<line x1=… …`; empty for anything else.
+std::string circle_or_line(const Geom::Path& sub) {
+  if (!sub.closed() && sub.size() == 1 && sub[0].isLineSegment()) {
+    const Point a = sub.initialPoint(), b = sub.finalPoint();
+    return "<line x1=\"" + fmt(a.x()) + "\" y1=\"" + fmt(a.y()) + "\" x2=\"" + fmt(b.x()) + "\" y2=\"" + fmt(b.y()) + "\"";
+  }
+  if (!sub.closed() || sub.empty()) return "";
+  for (const Geom::Curve& c : sub) {
+    const auto* arc = dynamic_cast<const Geom::EllipticalArc*>(&c);
+    if (!arc && !c.isDegenerate()) return "";
+    if (arc && std::abs(arc->ray(Geom::X) - arc->ray(Geom::Y)) > 1e-9 * arc->ray(Geom::X)) return "";
+  }
+  const Geom::OptRect box = sub.boundsExact();
+  if (!box) return "";
+  return "<circle cx=\"" + fmt(box->midpoint().x()) + "\" cy=\"" + fmt(box->midpoint().y()) + "\" r=\"" +
+         fmt(0.5 * box->width()) + "\"";
+}
+
 }  // namespace
 
 Motif motif(const std::string& name) {
@@ -77,6 +97,19 @@ Motif motif(const std::string& name) {
       {"chevron", {"M -0.5 -0.5 L 0.1 0.0 L -0.5 0.5 L -0.25 0.5 L 0.35 0.0 L -0.25 -0.5 Z", 3}},
       {"tee", {"M -0.5 -0.6 L 0.5 -0.6 L 0.5 -0.4 L 0.1 -0.4 L 0.1 0.6 L -0.1 0.6 L -0.1 -0.4 L -0.5 -0.4 Z", 3}},
       {"bolt", {"M -0.1 -0.6 L 0.35 -0.6 L 0.1 -0.1 L 0.4 -0.1 L -0.25 0.65 L -0.05 0.05 L -0.35 0.05 Z", 2}},
+      // Shapes of constant curvature and straight strokes (analytic_shapes.h): a dot as arcs and
+      // as Inkscape's four-Bézier circle, a dot inside a ring both ways, upright and slanted strokes.
+      {"dot-arc", {"M 0.5 0 A 0.5 0.5 0 0 1 -0.5 0 A 0.5 0.5 0 0 1 0.5 0 Z", 1}},
+      {"dot-bezier", {"M 0.5 0 C 0.5 0.27614 0.27614 0.5 0 0.5 C -0.27614 0.5 -0.5 0.27614 -0.5 0 "
+                      "C -0.5 -0.27614 -0.27614 -0.5 0 -0.5 C 0.27614 -0.5 0.5 -0.27614 0.5 0 Z", 1}},
+      {"ring-dot-arc", {"M 0.5 0 A 0.5 0.5 0 0 1 -0.5 0 A 0.5 0.5 0 0 1 0.5 0 Z "
+                        "M 0.2 0 A 0.2 0.2 0 0 1 -0.2 0 A 0.2 0.2 0 0 1 0.2 0 Z", 1}},
+      {"ring-dot-bezier", {"M 0.5 0 C 0.5 0.27614 0.27614 0.5 0 0.5 C -0.27614 0.5 -0.5 0.27614 -0.5 0 "
+                           "C -0.5 -0.27614 -0.27614 -0.5 0 -0.5 C 0.27614 -0.5 0.5 -0.27614 0.5 0 Z "
+                           "M 0.2 0 C 0.2 0.110456 0.110456 0.2 0 0.2 C -0.110456 0.2 -0.2 0.110456 -0.2 0 "
+                           "C -0.2 -0.110456 -0.110456 -0.2 0 -0.2 C 0.110456 -0.2 0.2 -0.110456 0.2 0 Z", 1}},
+      {"rung", {"M 0 -0.5 L 0 0.5", 3}},
+      {"hatch", {"M -0.25 -0.45 L 0.25 0.45", 3}},
   };
   auto it = kData.find(name);
   if (it == kData.end()) throw std::invalid_argument("unknown motif " + name);
@@ -150,6 +183,11 @@ std::vector<int> GeneratedScene::place(const Motif& m, const std::vector<Affine>
         break;
       case Encoding::kShapes:
         for (const Geom::Path& sub : local * t) {
+          if (const std::string shape = circle_or_line(sub); !shape.empty()) {
+            body_ += shape.substr(0, shape.find(' ')) + " id=\"" + new_id("s") + "\" style=\"" + style + "\"" +
+                     shape.substr(shape.find(' ')) + "/>\n";
+            continue;
+          }
           bool straight = true;
           for (const Geom::Curve& c : sub) straight = straight && c.isLineSegment();
           if (!straight) {
@@ -202,6 +240,21 @@ void GeneratedScene::distractor(Rng& rng, Point where, double size) {
   }
   p.close(closed);
   add_path(Geom::PathVector(p), "fill:none;stroke:#888;stroke-width:1");
+}
+
+void GeneratedScene::add_translation(Point vector) {
+  TruthSymmetry t;
+  t.type_ = SymmetryType::kTranslation;
+  t.vector_ = vector;
+  symmetries_.push_back(t);
+}
+
+void GeneratedScene::add_rotation(Point centre, int order) {
+  TruthSymmetry t;
+  t.type_ = SymmetryType::kRotation;
+  t.center_ = centre;
+  t.order_ = order;
+  symmetries_.push_back(t);
 }
 
 void GeneratedScene::add_path(const Geom::PathVector& pv, const std::string& style) {
@@ -315,6 +368,9 @@ ArrangementScore score_arrangements(const GeneratedScene& truth, const Detection
   double worst = 0;
   std::vector<long> to_detected = match_elements(truth, d, 0.01 * size, &worst);
   score.worst_centroid_error_ = worst / size;
+  score.elements_truth_ = int(truth.elements_.size());
+  score.elements_found_ = int(std::count_if(to_detected.begin(), to_detected.end(), [](long e) { return e >= 0; }));
+  score.detected_ = int(d.arrangements_.size());
   std::vector<bool> used(d.arrangements_.size(), false);
   for (const TruthArrangement& ta : truth.arrangements_) {
     ++score.truth_;

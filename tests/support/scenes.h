@@ -36,7 +36,10 @@ struct Motif {
 };
 
 /// Motif by name: curved asymmetric "leaf" (outline + vein), "hook", "drop", "paisley", "wave",
-/// "fern"; symmetric "heart"; straight "star", "arrow", "chevron", "tee", "bolt".
+/// "fern"; symmetric "heart"; straight "star", "arrow", "chevron", "tee", "bolt"; the analytic
+/// shapes (analytic_shapes.h) "dot-arc", "dot-bezier" (a circle of diameter 1 as arcs and as four
+/// Béziers), "ring-dot-arc", "ring-dot-bezier" (a dot inside a ring), "rung" (an upright stroke)
+/// and "hatch" (a slanted one).
 Motif motif(const std::string& name);
 std::vector<std::string> curved_motifs();    ///< asymmetric curved motifs
 std::vector<std::string> straight_motifs();  ///< asymmetric or symmetric straight ones
@@ -52,7 +55,8 @@ enum class Encoding {
   kUse,            ///< the motif in <defs>, instances as <use transform=…>
   kNestedGroups,   ///< each instance inside two nested transformed <g>
   kShapes,         ///< straight subpaths as <polygon> (closed) or <polyline> (open), one per
-                   ///< subpath, coordinates transformed; curved subpaths as <path>
+                   ///< subpath, coordinates transformed; curved subpaths as <path>; circles made
+                   ///< of arcs as <circle>, single straight segments as <line>
 };
 
 struct TruthElement {
@@ -90,6 +94,9 @@ struct GeneratedScene {
                          int group, const std::string& style = "fill:none;stroke:#000;stroke-width:1");
   /// Add an unrelated random shape (a distractor) near `where`.
   void distractor(Rng& rng, Point where, double size);
+  /// Add a truth translation by `vector`, or a truth rotation of `order` about `centre`.
+  void add_translation(Point vector);
+  void add_rotation(Point centre, int order);
   /// Add a plain path (e.g. a drawn stem) that is not part of any motif.
   void add_path(const Geom::PathVector& pv, const std::string& style = "fill:none;stroke:#070;stroke-width:2");
   /// Jitter control points of every later placement by this fraction of the motif size.
@@ -132,6 +139,8 @@ std::vector<Affine> along(const GuideCurve& c, int count, double start, double s
 /// Scoring detected arrangements against the truth (arrangement_truth.h).
 struct ArrangementScore {
   int truth_ = 0, recovered_ = 0, false_ = 0;
+  int detected_ = 0;                            ///< detected arrangements
+  int elements_truth_ = 0, elements_found_ = 0;  ///< truth elements, and those with a detected one within 1%
   double worst_centroid_error_ = 0.0;  ///< fraction of scene size, over matched elements
 };
 ArrangementScore score_arrangements(const GeneratedScene& truth, const Detection& d);

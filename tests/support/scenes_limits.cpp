@@ -159,11 +159,7 @@ GeneratedScene layout_scene(const std::string& category, const std::string& layo
     GuideCurve c = circle_curve(Point(500, 500), radius, rng.uniform(0, 2 * kPi));
     auto ids = place_in_order(g, m, along(c, n, 0.0, c.length() / n, 45), encoding, reshape, order);
     g.arrangements_.push_back({category, ids, true, false});
-    TruthSymmetry t;
-    t.type_ = SymmetryType::kRotation;
-    t.center_ = Point(500, 500);
-    t.order_ = n;
-    g.symmetries_.push_back(t);
+    g.add_rotation(Point(500, 500), n);
   } else if (layout == "row") {
     const double angle = rng.uniform(-kPi, kPi), spacing = rng.uniform(80, 110);
     const int n = rng.integer(5, 9);
@@ -171,10 +167,7 @@ GeneratedScene layout_scene(const std::string& category, const std::string& layo
     GuideCurve line = line_curve(Point(500, 500) - 0.5 * n * spacing * dir, Point(500, 500) + 0.5 * n * spacing * dir);
     auto ids = place_in_order(g, m, along(line, n, 0.5 * spacing, spacing, 45), encoding, reshape, order);
     g.arrangements_.push_back({category, ids, false, false});
-    TruthSymmetry t;
-    t.type_ = SymmetryType::kTranslation;
-    t.vector_ = dir * spacing;
-    g.symmetries_.push_back(t);
+    g.add_translation(dir * spacing);
   } else {
     const GuideCurve curve = rng.integer(0, 1)
                                  ? s_curve(Point(150, 500), 750, rng.uniform(100, 180), rng.uniform(-0.5, 0.5))

@@ -42,6 +42,12 @@ struct Element {
   /// A group element (§4.5 future work, Fig. 13): the elements it is made of, in class order;
   /// empty for elements found on the curves directly.
   std::vector<std::size_t> members_;
+  /// Recognised analytically as circles and straight strokes (analytic_shapes.h), not grown
+  /// from matches.
+  bool analytic_ = false;
+  /// A circle, or circles about one centre: it has no orientation of its own, and its frame's
+  /// angle comes from the arrangement it lies in (orient_free_frames()).
+  bool free_rotation_ = false;
 };
 
 struct ElementClass {

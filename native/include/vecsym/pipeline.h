@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "vecsym/analytic_shapes.h"
 #include "vecsym/arrangement.h"
 #include "vecsym/deadline.h"
 #include "vecsym/document.h"
@@ -27,6 +28,7 @@ struct DetectOptions {
   ArrangementOptions arrangement_;
   UnwarpOptions unwarp_;
   PatternOptions pattern_;
+  AnalyticOptions analytic_;   ///< circles and straight strokes as elements (analytic_shapes.h)
   bool symmetries_ = true;     ///< report symmetries
   bool patterns_ = true;       ///< name the lattices of repeating translations (needs symmetries_)
   bool arrangements_ = true;   ///< find elements and arrangements
