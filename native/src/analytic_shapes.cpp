@@ -3,6 +3,9 @@
 // orient_free_frames(): circles' frames turned to their arrangement's path.
 #include "vecsym/analytic_shapes.h"
 
+#include "vecsym/curve_length.h"
+#include "vecsym/unwarp.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -371,13 +374,19 @@ void add_analytic_elements(const Scene& scene, const Samples& samples, const Ana
 void orient_free_frames(const std::vector<Arrangement>& arrangements, Elements& elements) {
   std::vector<std::optional<double>> tangent(elements.elements_.size());
   for (const Arrangement& a : arrangements) {
-    if (a.path_.empty()) continue;
-    for (std::size_t e : a.elements_) {
-      Element& el = elements.elements_[e];
-      if (!el.free_rotation_ || tangent[e]) continue;
-      const Geom::PathTime t = a.path_.nearestTime(el.centroid_);
-      const Point d = a.path_[t.curve_index].unitTangentAt(t.t);
-      if (std::isfinite(d.x()) && std::isfinite(d.y())) tangent[e] = std::atan2(d.y(), d.x());
+    if (a.path_.empty() || a.positions_.size() != a.elements_.size()) continue;
+    bool any = false;
+    for (std::size_t e : a.elements_) any = any || (elements.elements_[e].free_rotation_ && !tangent[e]);
+    if (!any) continue;
+    double length = 0.0;
+    for (std::size_t k = 0; k < a.path_.size_default(); ++k) length += curve_length(a.path_[k], 1e-6);
+    // A polyline of 64 points per element stands for the path: its tangents are within 0.2° on a ring.
+    const PathFrame frame(a.path_, std::max(length / double(64 * a.elements_.size() + 256), 1e-9));
+    for (std::size_t k = 0; k < a.elements_.size(); ++k) {
+      const std::size_t e = a.elements_[k];
+      if (!elements.elements_[e].free_rotation_ || tangent[e]) continue;
+      const Point d = frame.tangent(a.positions_[k]);
+      if (std::isfinite(d.x()) && std::isfinite(d.y()) && Geom::L2(d) > 0) tangent[e] = std::atan2(d.y(), d.x());
     }
   }
   for (const ElementClass& cls : elements.classes_) {

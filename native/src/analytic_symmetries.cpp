@@ -23,6 +23,35 @@ constexpr int kMaxMultiple = 4;
 /// Generators kept per class: a lattice has two.
 constexpr std::size_t kMaxGenerators = 2;
 
+/// Translation candidates tried per class at most, shortest first.
+constexpr std::size_t kMaxCandidates = 24;
+
+/// Points on a uniform grid of `cell`-sized cells, for lookups within one cell's distance.
+class PointGrid {
+ public:
+  PointGrid(const std::vector<Point>& points, double cell) : cell_(cell) {
+    for (std::size_t i = 0; i < points.size(); ++i) cells_[key(points[i])].push_back(i);
+  }
+  /// Indices of the points in the 3×3 cells about p (ascending within each cell).
+  template <class Visit>
+  void near(Point p, Visit&& visit) const {
+    const auto [cx, cy] = key(p);
+    for (long dx = -1; dx <= 1; ++dx)
+      for (long dy = -1; dy <= 1; ++dy) {
+        const auto it = cells_.find({cx + dx, cy + dy});
+        if (it != cells_.end())
+          for (std::size_t i : it->second) visit(i);
+      }
+  }
+
+ private:
+  std::pair<long, long> key(Point p) const {
+    return {long(std::floor(p.x() / cell_)), long(std::floor(p.y() / cell_))};
+  }
+  double cell_;
+  std::map<std::pair<long, long>, std::vector<std::size_t>> cells_;
+};
+
 /// Does t carry element a onto element b: centre onto centre, same size, and for strokes the
 /// same direction (modulo a half turn, a stroke's own symmetry)?
 bool carries(const Element& a, const Element& b, const Affine& t, double tolerance, double size_tolerance) {
@@ -55,15 +84,24 @@ void add_patch(const Samples& s, const Element& a, const Element& b, const Affin
 /// The symmetry t of one class's members when it carries at least min_pairs of them and chains (some element is both carried and
 /// carried onto: a row 1 → 2 → 3, a ring), with its patches and support.
 std::optional<Symmetry> chained(const Samples& s, const Elements& elements, const std::vector<std::size_t>& members,
-                                const Affine& t, double tolerance, double size_tolerance, std::size_t min_pairs) {
+                                const PointGrid& grid, const Affine& t, double tolerance, double size_tolerance,
+                                std::size_t min_pairs) {
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for (std::size_t a : members)
-    for (std::size_t b : members)
-      if (a != b && carries(elements.elements_[a], elements.elements_[b], t, tolerance, size_tolerance))
-        pairs.emplace_back(a, b);
+  std::set<std::size_t> carried_onto;
+  for (std::size_t a : members) {
+    std::vector<std::size_t> hits;
+    grid.near(elements.elements_[a].centroid_ * t, [&](std::size_t k) {
+      const std::size_t b = members[k];
+      if (a != b && carries(elements.elements_[a], elements.elements_[b], t, tolerance, size_tolerance)) hits.push_back(b);
+    });
+    std::sort(hits.begin(), hits.end());
+    for (std::size_t b : hits) {
+      pairs.emplace_back(a, b);
+      carried_onto.insert(b);
+    }
+  }
   bool chain = false;
-  for (const auto& [a, b] : pairs)
-    for (const auto& [c, d] : pairs) chain = chain || b == c;
+  for (const auto& [a, b] : pairs) chain = chain || carried_onto.count(a) > 0;
   if (!chain || pairs.size() < min_pairs) return std::nullopt;
   Symmetry sym;
   sym.kind_ = SymmetryKind::kGroup;
@@ -89,36 +127,74 @@ bool combination_of(Point v, const std::vector<Point>& generators, double tolera
   return false;
 }
 
-/// Translations of one class: offsets to each member's nearest neighbours, shortest first, each
-/// kept when it chains and is no sum of multiples of those kept before.
+std::vector<Point> centres_of(const Elements& elements, const std::vector<std::size_t>& members) {
+  std::vector<Point> out;
+  for (std::size_t e : members) out.push_back(elements.elements_[e].centroid_);
+  return out;
+}
+
+/// Translations of one class: offsets to each member's nearest neighbours, clustered within the
+/// tolerance, shortest first; each kept when it chains and is no sum of multiples of those kept
+/// before. O(members · neighbours) with the grids.
 void class_translations(const Samples& s, const Elements& elements, const std::vector<std::size_t>& members,
                         double tolerance, double size_tolerance, std::vector<Symmetry>& out) {
+  const std::vector<Point> centres = centres_of(elements, members);
+  const PointGrid grid(centres, tolerance);
+  // Nearest neighbours through a grid of cells about as large as the class's mean spacing.
+  Geom::Rect box(centres.front(), centres.front());
+  for (const Point& c : centres) box.expandTo(c);
+  const double spacing = std::max(std::sqrt(box.width() * box.height() / double(centres.size())),
+                                  std::max(box.width(), box.height()) / double(centres.size()));
+  const PointGrid coarse(centres, std::max(spacing, tolerance));
   std::vector<Point> offsets;
-  for (std::size_t a : members) {
+  for (std::size_t i = 0; i < centres.size(); ++i) {
     std::vector<std::pair<double, std::size_t>> near;
-    for (std::size_t b : members)
-      if (a != b) near.emplace_back(Geom::distanceSq(elements.elements_[a].centroid_, elements.elements_[b].centroid_), b);
-    const std::size_t k = std::min(kNeighbours, near.size());
-    std::partial_sort(near.begin(), near.begin() + long(k), near.end());
-    for (std::size_t j = 0; j < k; ++j) {
-      Point v = elements.elements_[near[j].second].centroid_ - elements.elements_[a].centroid_;
+    coarse.near(centres[i], [&](std::size_t j) {
+      if (j != i) near.emplace_back(Geom::distanceSq(centres[i], centres[j]), j);
+    });
+    std::sort(near.begin(), near.end());
+    for (std::size_t j = 0; j < std::min(kNeighbours, near.size()); ++j) {
+      Point v = centres[near[j].second] - centres[i];
       if (v.x() < 0 || (v.x() == 0 && v.y() < 0)) v = -v;  // one sign: v and −v are one translation
       offsets.push_back(v);
     }
   }
-  std::stable_sort(offsets.begin(), offsets.end(), [](Point x, Point y) {
+  // Clusters of offsets within the tolerance (first fit through a grid), each as its mean.
+  std::vector<Point> sums;
+  std::vector<int> counts;
+  std::map<std::pair<long, long>, std::vector<std::size_t>> cells;
+  for (const Point& o : offsets) {
+    const std::pair<long, long> key{long(std::floor(o.x() / tolerance)), long(std::floor(o.y() / tolerance))};
+    long found = -1;
+    for (long dx = -1; dx <= 1 && found < 0; ++dx)
+      for (long dy = -1; dy <= 1 && found < 0; ++dy) {
+        const auto it = cells.find({key.first + dx, key.second + dy});
+        if (it == cells.end()) continue;
+        for (std::size_t c : it->second)
+          if (Geom::distance(sums[c] / double(counts[c]), o) <= tolerance) {
+            found = long(c);
+            break;
+          }
+      }
+    if (found < 0) {
+      cells[key].push_back(sums.size());
+      sums.push_back(o);
+      counts.push_back(1);
+    } else {
+      sums[std::size_t(found)] += o;
+      ++counts[std::size_t(found)];
+    }
+  }
+  std::vector<Point> candidates;
+  for (std::size_t c = 0; c < sums.size(); ++c) candidates.push_back(sums[c] / double(counts[c]));
+  std::stable_sort(candidates.begin(), candidates.end(), [](Point x, Point y) {
     return std::make_tuple(Geom::L2sq(x), x.x(), x.y()) < std::make_tuple(Geom::L2sq(y), y.x(), y.y());
   });
   std::vector<Point> generators;
-  for (std::size_t k = 0; k < offsets.size() && generators.size() < kMaxGenerators; ++k) {
-    // The candidate is the mean of the offsets within the tolerance of it.
-    Point sum(0, 0);
-    int n = 0;
-    for (const Point& o : offsets)
-      if (Geom::distance(o, offsets[k]) <= tolerance) sum += o, ++n;
-    const Point v = sum / double(n);
+  for (std::size_t k = 0; k < std::min(candidates.size(), kMaxCandidates) && generators.size() < kMaxGenerators; ++k) {
+    const Point v = candidates[k];
     if (combination_of(v, generators, tolerance)) continue;
-    if (auto sym = chained(s, elements, members, Geom::Translate(v), tolerance, size_tolerance, 2)) {
+    if (auto sym = chained(s, elements, members, grid, Geom::Translate(v), tolerance, size_tolerance, 2)) {
       sym->type_ = SymmetryType::kTranslation;
       sym->vector_ = v;
       generators.push_back(v);
@@ -183,8 +259,9 @@ void add_analytic_symmetries(const Samples& samples, const Elements& elements,
     const int order = int(a.elements_.size());
     const double angle = 360.0 / order;
     const Affine t = Geom::Translate(-centre) * Geom::Rotate(angle * kDegree) * Geom::Translate(centre);
-    if (auto sym = chained(samples, elements, a.elements_, t, distance_tolerance, options.size_tolerance_,
-                               a.elements_.size())) {
+    const PointGrid grid(centres_of(elements, a.elements_), distance_tolerance);
+    if (auto sym = chained(samples, elements, a.elements_, grid, t, distance_tolerance, options.size_tolerance_,
+                           a.elements_.size())) {
       sym->type_ = SymmetryType::kRotation;
       sym->center_ = centre;
       sym->angle_deg_ = angle;
