@@ -84,27 +84,32 @@ std::optional<Part> recognise(const Scene& scene, const Samples& s, std::uint32_
   const SampleRun& run = s.runs_[r];
   const Geom::Path& path = scene.curves_[run.curve_].path_;
   const std::vector<Point> pts = points_on(path, run.closed_);
-  if (pts.size() < 2 || !(run.length_ > 0)) return std::nullopt;
+  // The curve's own length (curve_length.h): sample runs of elliptical arcs measure theirs
+  // through lib2geom's EllipticalArc::pointAndDerivatives, which leaves out the sweep's factor.
+  double length = 0.0;
+  const std::size_t segments = run.closed_ ? path.size_closed() : path.size_open();
+  for (std::size_t k = 0; k < segments; ++k) length += curve_length(path[k], 1e-6);
+  if (pts.size() < 2 || !(length > 0)) return std::nullopt;
   if (run.closed_) {
     // Every point lies at r from the centre, and the curve goes round once: its length is 2πr.
     const auto fit = fit_circle(pts);
     if (!fit) return std::nullopt;
     const auto [c, radius] = *fit;
-    if (std::abs(run.length_ / (2 * kPi) - radius) > tolerance * radius) return std::nullopt;
+    if (std::abs(length / (2 * kPi) - radius) > tolerance * radius) return std::nullopt;
     for (const Point& p : pts)
       if (std::abs(Geom::distance(p, c) - radius) > tolerance * radius) return std::nullopt;
-    return Part{PartKind::kCircle, c, radius, 0.0, run.length_, r};
+    return Part{PartKind::kCircle, c, radius, 0.0, length, r};
   }
   const Point a = pts.front(), b = pts.back();
   const double chord = Geom::distance(a, b);
-  if (!(chord > 0) || run.length_ > (1 + tolerance) * chord) return std::nullopt;  // turns back
+  if (!(chord > 0) || length > (1 + tolerance) * chord) return std::nullopt;  // turns back
   const Point u = (b - a) / chord;
   for (const Point& p : pts)
     if (std::abs(Geom::cross(u, p - a)) > tolerance * chord) return std::nullopt;
   double angle = std::atan2(u.y(), u.x());
   if (angle < 0) angle += kPi;
   if (angle >= kPi) angle -= kPi;
-  return Part{PartKind::kStroke, 0.5 * (a + b), chord, angle, run.length_, r};
+  return Part{PartKind::kStroke, 0.5 * (a + b), chord, angle, length, r};
 }
 
 /// Difference of two stroke angles modulo π, in (−π/2, π/2].
@@ -238,12 +243,14 @@ Element describe(const Scene& scene, const Samples& s, const Composite& c) {
   std::map<std::size_t, std::set<int>> sources;
   bool first = true;
   std::vector<std::uint32_t> runs;
-  for (const Part& p : c.parts_) runs.push_back(p.run_);
+  for (const Part& p : c.parts_) {
+    runs.push_back(p.run_);
+    e.length_ += p.length_;
+  }
   std::sort(runs.begin(), runs.end());
   for (std::uint32_t r : runs) {
     const SampleRun& run = s.runs_[r];
     e.ranges_.push_back({r, run.begin_, run.end_});
-    e.length_ += run.length_;
     const SceneCurve& curve = scene.curves_[run.curve_];
     sources[curve.node_].insert(curve.subpath_);
     if (const Geom::OptRect box = curve.path_.boundsFast()) {

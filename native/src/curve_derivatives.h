@@ -1,9 +1,5 @@
 #pragma once
-/// A curve's point and derivatives at t, without allocating. Elliptical arcs (`<circle>`,
-/// `<ellipse>`, rounded `<rect>` corners, path data's `A`) are evaluated from their centre, rays,
-/// rotation and angles: lib2geom 1.2's EllipticalArc::pointAndDerivatives gives the point
-/// reflected through the centre and derivatives in the angle rather than in t (without the
-/// sweep's factor and sign), so arc lengths came out short by that factor. For Bézier segments (lines, quadratics
+/// A curve's point and derivatives at t, without allocating. For Bézier segments (lines, quadratics
 /// and cubics: all of an SVG path once its arcs are read) this is the arithmetic of lib2geom's
 /// Bezier::valueAndDerivatives (Bernstein evaluation of the repeated differences), so the values
 /// are bit for bit those of Curve::pointAndDerivatives; other curves call that. Sampling evaluates
@@ -11,9 +7,6 @@
 /// allocates two valarrays and three vectors.
 #include <2geom/bezier-curve.h>
 #include <2geom/curve.h>
-#include <2geom/elliptical-arc.h>
-
-#include <cmath>
 
 #include "vecsym/geometry.h"
 
@@ -23,23 +16,6 @@ namespace vecsym {
 inline constexpr unsigned kMaxDerivatives = 3;
 inline void derivatives_at(const Geom::Curve& curve, double t, unsigned n, Point* out) {
   constexpr unsigned kMaxOrder = 7;
-  if (const auto* arc = dynamic_cast<const Geom::EllipticalArc*>(&curve); arc && !arc->isChord() && n <= kMaxDerivatives) {
-    // P(θ) = c + R(φ)·(rx cos θ, ry sin θ), θ = θ0 + t·sweep: the k-th derivative in t is
-    // sweep^k · R(φ)·(rx cos(θ + kπ/2), ry sin(θ + kπ/2)).
-    const double sweep = arc->sweepAngle();
-    const double theta = arc->initialAngle().radians() + t * sweep;
-    const double rx = arc->ray(Geom::X), ry = arc->ray(Geom::Y), phi = arc->rotationAngle().radians();
-    const double cp = std::cos(phi), sp = std::sin(phi);
-    double factor = 1.0;
-    for (unsigned k = 0; k <= n; ++k) {
-      const double a = theta + 0.5 * kPi * double(k);
-      const double x = rx * std::cos(a), y = ry * std::sin(a);
-      out[k] = factor * Point(cp * x - sp * y, sp * x + cp * y);
-      factor *= sweep;
-    }
-    out[0] += arc->center();
-    return;
-  }
   const auto* bezier = dynamic_cast<const Geom::BezierCurve*>(&curve);
   if (!bezier || bezier->order() > kMaxOrder || n > kMaxDerivatives) {
     const std::vector<Point> d = curve.pointAndDerivatives(t, n);

@@ -102,8 +102,9 @@ Detection detect(const Document& document, const DetectOptions& options) {
   if ((options.arrangements_ || options.symmetries_) && go_on("elements")) {
     d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, limited);
     const double scene_size = d.samples_.scale_.scene_size_;
-    add_analytic_elements(d.scene_, d.samples_, options.analytic_, options.element_.distance_tolerance_ * scene_size,
-                          options.element_.min_length_ * scene_size, d.elements_);
+    if (!deadline.expired())  // circles and strokes, which the matches cannot tell apart
+      add_analytic_elements(d.scene_, d.samples_, options.analytic_, options.element_.distance_tolerance_ * scene_size,
+                            options.element_.min_length_ * scene_size, d.elements_);
     if (deadline.expired()) d.stopped_at_ = "elements";  // cut short inside the stage
     if (options.arrangement_.glide_) join_mirrored_classes(d.samples_, d.elements_);
     if (options.arrangement_.hierarchy_) add_groups(d.elements_, options.arrangement_);
@@ -123,8 +124,9 @@ Detection detect(const Document& document, const DetectOptions& options) {
     d.timing_ms_["symmetry"] = symmetry_ms.get();
     if (symmetry_cut) d.stopped_at_ = "symmetry";  // the first stage cut, in pipeline order
     clock.skip();
-    add_analytic_symmetries(d.samples_, d.elements_, d.arrangements_, options.analytic_,
-                            options.element_.distance_tolerance_ * d.samples_.scale_.scene_size_, d.symmetries_);
+    if (!deadline.expired())
+      add_analytic_symmetries(d.samples_, d.elements_, d.arrangements_, options.analytic_,
+                              options.element_.distance_tolerance_ * d.samples_.scale_.scene_size_, d.symmetries_);
     d.symmetries_ = name_symmetries(std::move(d.symmetries_), d.scene_, d.samples_, d.elements_, options.symmetry_);
     clock.lap("structure");
     if (options.patterns_ && go_on("patterns")) {
