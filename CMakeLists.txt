@@ -39,7 +39,7 @@ function(vecsym_warnings target)
 endfunction()
 
 # --- the library: every stage of the pipeline, no I/O beyond parsing given bytes ---
-# One folder per stage under native/src (docs/design.md "Source layout"); each private header sits
+# One folder per stage under native/src (docs/design "Source layout"); each private header sits
 # beside its source and is included by its name alone.
 set(VECSYM_STAGES svg sampling matching symmetry elements arrangement unwarp edit report pipeline util)
 set(VECSYM_PRIVATE_INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/native/src)

@@ -1,5 +1,5 @@
 #pragma once
-/// `vecsym clear`: take out everything vecsym added to a document (docs/design.md "SVG written
+/// `vecsym clear`: take out everything vecsym added to a document (docs/design "SVG written
 /// back — invariants": clear after detect gives back the input). Also the first step of every
 /// detect run, so that re-running replaces the earlier tagging instead of nesting it.
 #include <map>

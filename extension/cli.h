@@ -1,5 +1,5 @@
 #pragma once
-/// The command line, following Inkscape's calling conventions (docs/design.md "Who uses it"):
+/// The command line, following Inkscape's calling conventions (docs/design "Who uses it"):
 /// `--name=value` in any order, unknown options ignored, `--id=X` repeated, `--arg-file=PATH`,
 /// the subcommand either first or as the hidden `.inx` parameter `--command=NAME`, the input
 /// path last (missing or `-`: stdin). Exit codes: 0 success, 2 any error (one line on stderr,

@@ -1,5 +1,5 @@
 #pragma once
-/// Fresh XML ids that never collide with an id already in the document (docs/design.md
+/// Fresh XML ids that never collide with an id already in the document (docs/design
 /// "SVG written back — invariants").
 #include <string>
 #include <string_view>

@@ -1,5 +1,5 @@
 #pragma once
-/// Writing what detect found into the document (docs/design.md "SVG written back — invariants"):
+/// Writing what detect found into the document (docs/design "SVG written back — invariants"):
 /// element groups and arrangement groups where wrapping keeps the paint order, attributes on
 /// the artwork nodes where it would not, and the overlay layer. Nothing that renders changes.
 #include <pugixml.hpp>

@@ -17,7 +17,7 @@ import xml.etree.ElementTree as ET
 def canonical(path):
     # C14N 2.0 through the standard library; strip_text drops whitespace between elements.
     text = ET.canonicalize(from_file=path, strip_text=True)
-    # Namespace declarations do not count (docs/design.md "SVG written back — invariants"):
+    # Namespace declarations do not count (docs/design "SVG written back — invariants"):
     # drop them, prefixes stay as written.
     return re.sub(r'\sxmlns(:[\w.-]+)?="[^"]*"', "", text)
 

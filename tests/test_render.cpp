@@ -1,4 +1,4 @@
-// "Nothing moves on screen" and "clear gives back the input" (docs/design.md "SVG written back —
+// "Nothing moves on screen" and "clear gives back the input" (docs/design "SVG written back —
 // invariants") on real drawings: the input and the tagged output with the overlay hidden render
 // pixel-identically (rsvg-convert, ImageMagick `compare -metric AE`), and clear after detect
 // equals the input after canonicalisation. Run through the executable (real detection) and

@@ -1,5 +1,5 @@
 // Tagging and clearing (extension/tag.h, extension/clear.h) with hand-made detections, so that the
-// invariants of docs/design.md "SVG written back" are checked independently of detection quality.
+// invariants of docs/design "SVG written back" are checked independently of detection quality.
 #include <catch2/catch.hpp>
 
 #include <map>

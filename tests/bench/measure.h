@@ -64,7 +64,7 @@ struct Row {
   bool skipped_ = false;
 };
 
-/// Pipeline order for stage names (docs/design.md "Pipeline"); names not listed follow alphabetically.
+/// Pipeline order for stage names (docs/design "Pipeline"); names not listed follow alphabetically.
 std::vector<std::string> pipeline_order(std::vector<std::string> stages);
 
 }  // namespace vecsym::bench

@@ -1,5 +1,5 @@
 #pragma once
-/// XML canonical form for round-trip tests (docs/design.md: clear after detect gives back the input
+/// XML canonical form for round-trip tests (docs/design: clear after detect gives back the input
 /// "equal after XML canonicalisation, ignoring only whitespace between elements and namespace
 /// declarations"): whitespace-only text dropped, attributes sorted, xmlns declarations dropped,
 /// comments, processing instructions and all other text kept.

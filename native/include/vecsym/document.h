@@ -10,7 +10,7 @@
 
 namespace vecsym {
 
-/// Namespace of everything vecsym writes into a document (docs/design.md "SVG written back").
+/// Namespace of everything vecsym writes into a document (docs/design "SVG written back").
 constexpr const char* kVecsymNamespace = "urn:vecsym:1";
 constexpr const char* kSvgNamespace = "http://www.w3.org/2000/svg";
 constexpr const char* kInkscapeNamespace = "http://www.inkscape.org/namespaces/inkscape";

@@ -1,5 +1,5 @@
 #pragma once
-/// Expected failures as values (docs/design.md "Conventions"): unreadable documents, bad input.
+/// Expected failures as values (docs/design "Conventions"): unreadable documents, bad input.
 /// Programming errors are asserts, not Errors.
 #include <string>
 #include <utility>

@@ -1,5 +1,5 @@
 #pragma once
-/// Document ─► Scene: every drawn curve in root user space, with its source (docs/design.md "Pipeline").
+/// Document ─► Scene: every drawn curve in root user space, with its source (docs/design "Pipeline").
 /// Handles path (full grammar via lib2geom), rect (rx/ry), circle, ellipse, line, polyline,
 /// polygon, use/symbol and nested transforms; skips what is not drawn.
 #include <array>

@@ -19,7 +19,7 @@ struct SourceRef {
   std::vector<int> subpaths_;      ///< sorted, unique
 };
 
-/// What a reported symmetry maps onto itself (README "Report"; docs/design.md):
+/// What a reported symmetry maps onto itself (README "Report"; docs/design):
 /// - kIntrinsic: one element, or one shape that is no element (a leaf's mirror axis);
 /// - kGroup: a set of elements, or at least two distinct pairs of elements consistently (a
 ///   wreath's rotation, a row's translation, a figure's axis carrying one wing onto the other);

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "match_candidates.h"
+#include "match_classify.h"
 #include "parallel.h"
 #include "transform_fit.h"
 
@@ -566,30 +567,7 @@ class Matcher {
     m.scale_ = with_scale ? best.scale_ : 1.0;
     m.reversed_ = h.direction_ < 0;
     m.corner_ = corner_[i] != 0;
-    if (with_scale) {
-      if (std::abs(m.scale_ - 1.0) <= o_.rigid_scale_tolerance_ || m.scale_ > o_.max_scale_ * 1.05)
-        return false;
-      m.type_ = SymmetryType::kScaling;
-      return true;
-    }
-    if (h.mirrored_) {
-      // Pure reflection only: the translation has no component along the axis (no glide).
-      const double two_alpha = rotation_angle(m.transform_);
-      const Point axis(std::cos(two_alpha / 2), std::sin(two_alpha / 2));
-      const Point t(m.transform_[4], m.transform_[5]);
-      if (std::abs(Geom::dot(t, axis)) > 2 * eps_) return false;
-      m.type_ = SymmetryType::kReflection;
-      return true;
-    }
-    const double phi = rotation_angle(m.transform_);
-    if (std::abs(phi) < o_.translation_angle_deg_ * kDegree) {
-      if (!o_.translation_) return false;
-      m.type_ = SymmetryType::kTranslation;
-    } else {
-      if (!o_.rotation_) return false;
-      m.type_ = SymmetryType::kRotation;
-    }
-    return true;
+    return classify(m, h.mirrored_, with_scale, eps_, o_);
   }
 };
 

@@ -81,7 +81,7 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"max-order", "largest rotation order tried", &o.symmetry_.max_order_});
   v(OptionInfo{"order-tolerance", "angle tolerance in degrees for rotation orders",
                &o.symmetry_.order_tolerance_deg_});
-  // Which symmetries are reported (intrinsic, group, global; docs/design.md).
+  // Which symmetries are reported (intrinsic, group, global; docs/design).
   v(OptionInfo{"pair-symmetries", "also report maps verified between one pair of elements only",
                &o.symmetry_.pair_symmetries_});
   v(OptionInfo{"global-coverage", "least share of the art's length in the support of a global symmetry",

@@ -1,4 +1,4 @@
-// detect(): the stages in the order of docs/design.md "Pipeline", each timed.
+// detect(): the stages in the order of docs/design "Pipeline", each timed.
 #include "vecsym/pipeline.h"
 
 #include "vecsym/gaps.h"

@@ -1,4 +1,4 @@
-/// Document ─► Scene (docs/design.md "Pipeline"). An iterative walk of
+/// Document ─► Scene (docs/design "Pipeline"). An iterative walk of
 /// the rendering tree (SVG 1.1 §14.2 "what is rendered"): transforms compose from the root's user
 /// space down (the root's own viewBox mapping is not applied, docs/report-format.md), nested
 /// viewports and `<use>` instances are expanded, and what is not drawn is counted, not analysed.
@@ -232,7 +232,7 @@ class Walker {
     return nullptr;
   }
 
-  /// vecsym's overlay layer from an earlier run (`vecsym:role="overlay"`, docs/design.md "SVG written
+  /// vecsym's overlay layer from an earlier run (`vecsym:role="overlay"`, docs/design "SVG written
   /// back"), whatever prefix the document binds to urn:vecsym:1.
   bool is_overlay(pugi::xml_node node, int scope) const {
     for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) {

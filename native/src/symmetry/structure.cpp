@@ -1,6 +1,6 @@
 /// Verified symmetries ─► the symmetries a designer would name (past paper §4.3, which reports
 /// every verified map): what each one maps onto itself, how much of the art it covers, and the
-/// structure it belongs to (docs/design.md, "Symmetries a designer would name").
+/// structure it belongs to (docs/design, "Symmetries a designer would name").
 #include <algorithm>
 #include <cmath>
 #include <map>

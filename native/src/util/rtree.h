@@ -1,6 +1,6 @@
 #pragma once
 /// Boost.Geometry's rtree vocabulary, shared by every stage that makes spatial queries
-/// (docs/design.md "Spatial queries and dependencies").
+/// (docs/design "Spatial queries and dependencies").
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 
