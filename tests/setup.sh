@@ -2,6 +2,8 @@
 # The README's two commands:
 #   bash tests/setup.sh example   install dependencies, build, run vecsym on the bundled example
 #   bash tests/setup.sh test      install dependencies, build, run the whole test suite (ctest)
+#   bash tests/setup.sh quick     the same build, then only the unit tests that take seconds: a
+#                                 check in minutes while working (no evaluation, e2e or sanitizer pass)
 # Options through the environment: BUILD_DIR (default build). `test` also builds an ASan+UBSan
 # tree ($BUILD_DIR-asan) and runs the tests there; VECSYM_SANITIZE=0 skips that second pass.
 set -euo pipefail
@@ -12,7 +14,7 @@ build=${BUILD_DIR:-build}
 packages=(cmake ninja-build g++ pkg-config ccache
   lib2geom-dev libglib2.0-dev libcairo2-dev libgsl-dev libdouble-conversion-dev
   libpugixml-dev libeigen3-dev libboost-dev nlohmann-json3-dev libcli11-dev catch2)
-if [ "$mode" = test ]; then
+if [ "$mode" = test ] || [ "$mode" = quick ]; then
   packages+=(inkscape xvfb xauth librsvg2-bin imagemagick libxml2-utils python3-jsonschema openclipart-svg
              clang libclang-rt-14-dev
              python3-lxml python3-cssselect python3-numpy)  # inkex (the bench's no-op effect)
@@ -65,5 +67,11 @@ case "$mode" in
       [ $status -eq 0 ] || exit 1
     fi
     ;;
-  *) echo "usage: bash tests/setup.sh example|test" >&2; exit 2 ;;
+  quick)
+    # Left out: the catalogue of bad and huge input (test_bad_input, about two minutes) and
+    # the wallpaper of Inkscape's eastern-motive example (23 s); the full run has them.
+    ctest --test-dir "$build" --output-on-failure -j"$jobs" -L unit \
+      -E 'test_bad_input|eastern-motive'
+    ;;
+  *) echo "usage: bash tests/setup.sh example|test|quick" >&2; exit 2 ;;
 esac

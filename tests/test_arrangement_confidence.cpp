@@ -36,10 +36,13 @@ TEST_CASE("a clean row is reported with high confidence") {
 
 TEST_CASE("a row whose every gap is crossed by unrelated strokes is not reported") {
   GeneratedScene g = leaf_row();
-  for (int k = 0; k < 5; ++k) {  // a tall stroke midway between each pair of leaves
-    const double x = 300 + 100 * k;
-    Geom::Path p(Point(x, 380));
-    p.appendNew<Geom::LineSegment>(Point(x + 8, 620));
+  // A stroke midway between each pair of leaves, each 1.7 times as long as the last: unrelated
+  // (equal strokes in a row would be a row of their own, hatching).
+  const double lengths[] = {60, 100, 170, 290, 490};
+  for (int k = 0; k < 5; ++k) {
+    const double x = 300 + 100 * k, half = lengths[k] / 2;
+    Geom::Path p(Point(x, 500 - half));
+    p.appendNew<Geom::LineSegment>(Point(x + 8, 500 + half));
     g.add_path(Geom::PathVector(p));
   }
   const std::string svg = g.svg();
