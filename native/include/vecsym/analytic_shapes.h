@@ -57,6 +57,16 @@ void add_analytic_symmetries(const Samples& samples, const Elements& elements,
                              const std::vector<Arrangement>& arrangements, const AnalyticOptions& options,
                              double distance_tolerance, std::vector<Symmetry>& symmetries);
 
+/// Rows of a class from its frames (past §4.3, which verifies every map on the samples): the
+/// translations that carry members onto members, centre onto centre with the same frame angle and
+/// size (within `size_tolerance`), in a chain of at least two pairs, found as for analytic
+/// classes and with patches, for the classes of three or more elements that are not analytic.
+/// Added only where no symmetry in `symmetries` has the same map: they stand in where patch
+/// growing stopped short of a row that the elements show (an open motif whose patches fall
+/// below the score).
+void add_class_translations(const Samples& samples, const Elements& elements, double distance_tolerance,
+                            double size_tolerance, std::vector<Symmetry>& symmetries);
+
 /// Turns the frame of each element with a free rotation (a circle, or circles about one centre)
 /// that lies in an arrangement to the arrangement path's tangent at the element, relative to the
 /// tangent at its class prototype's place when that is in an arrangement too, so that editing,

@@ -276,4 +276,17 @@ void add_analytic_symmetries(const Samples& samples, const Elements& elements,
   symmetries.insert(symmetries.end(), out.begin(), out.end());
 }
 
+void add_class_translations(const Samples& samples, const Elements& elements, double distance_tolerance,
+                            double size_tolerance, std::vector<Symmetry>& symmetries) {
+  std::vector<Symmetry> rows;
+  for (const ElementClass& cls : elements.classes_)
+    if (cls.elements_.size() >= 3 && !elements.elements_[cls.prototype_].analytic_)
+      class_translations(samples, elements, cls.elements_, distance_tolerance, size_tolerance, rows);
+  for (Symmetry& row : rows) {
+    bool known = false;
+    for (const Symmetry& s : symmetries) known = known || same_map(row, s, distance_tolerance);
+    if (!known) symmetries.push_back(std::move(row));
+  }
+}
+
 }  // namespace vecsym

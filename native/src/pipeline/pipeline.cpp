@@ -129,6 +129,9 @@ Detection detect(const Document& document, const DetectOptions& options) {
     if (!deadline.expired())
       add_analytic_symmetries(d.samples_, d.elements_, d.arrangements_, options.analytic_,
                               options.element_.distance_tolerance_ * d.samples_.scale_.scene_size_, d.symmetries_);
+    if (!deadline.expired() && options.match_.translation_)
+      add_class_translations(d.samples_, d.elements_, options.element_.distance_tolerance_ * d.samples_.scale_.scene_size_,
+                             options.analytic_.size_tolerance_, d.symmetries_);
     d.symmetries_ = name_symmetries(std::move(d.symmetries_), d.scene_, d.samples_, d.elements_, options.symmetry_);
     clock.lap("structure");
     if (options.patterns_ && go_on("patterns")) {
