@@ -13,13 +13,16 @@ namespace vecsym::bench {
 StarSeriesResult run_star_series(int first, int last, const std::string& scene_exe, const BenchConfig& config,
                                  std::ostream& out) {
   StarSeriesResult result;
-  Table t({"N", "k", "{N/1} ms", "{N/1} CPU", "{N/k} ms", "{N/k} CPU", "{N/k} samples", "{N/k} matches"});
-  auto run = [&](int n, int k, CaseResult& r) {
-    const std::string label = "{" + std::to_string(n) + "/" + std::to_string(k) + "}";
-    const std::string path = config.scratch_dir_ + "/star-" + std::to_string(n) + "-" + std::to_string(k) + ".svg";
+  constexpr const char* kDrawings[] = {"path", "edges", "clones"};
+  Table t({"N", "k", "{N/1} path", "edges", "clones", "{N/k} path", "edges", "clones", "{N/k} path CPU",
+           "samples", "matches"});
+  auto run = [&](int n, int k, const std::string& drawing, CaseResult& r) {
+    const std::string label = "{" + std::to_string(n) + "/" + std::to_string(k) + "} " + drawing;
+    const std::string path = config.scratch_dir_ + "/star-" + std::to_string(n) + "-" + std::to_string(k) + "-" +
+                             drawing + ".svg";
     std::cerr << "[stars] " << label << " … " << std::flush;
-    const ProcessResult made =
-        run_process({{scene_exe, "--star", std::to_string(n), std::to_string(k), path}, {}, "/dev/null"});
+    const ProcessResult made = run_process(
+        {{scene_exe, "--star", std::to_string(n), std::to_string(k), path, drawing}, {}, "/dev/null"});
     if (!made.ok()) {
       r.error_ = "writing " + label + " failed";
     } else {
@@ -37,26 +40,35 @@ StarSeriesResult run_star_series(int first, int last, const std::string& scene_e
       result.slowest_ = label;
     }
   };
-  auto cells = [](const CaseResult& r) -> std::vector<std::string> {
-    if (!r.wall_ms_.count_) return {"failed", "-"};
-    return {fixed(r.wall_ms_.median_, 1), fixed(r.cpu_ms_.median_, 1)};
-  };
+  auto wall = [](const CaseResult& r) { return r.wall_ms_.count_ ? fixed(r.wall_ms_.median_, 1) : "failed"; };
   for (int n = first; n <= last; ++n) {
     const int k = testing::spikiest_step(n);
-    CaseResult polygon, star;
-    run(n, 1, polygon);
-    if (k > 1) run(n, k, star);
     std::vector<std::string> row = {std::to_string(n), std::to_string(k)};
-    for (const auto& c : cells(polygon)) row.push_back(c);
-    if (k > 1) {
-      for (const auto& c : cells(star)) row.push_back(c);
-      row.push_back(document_count(star, "samples"));
-      row.push_back(document_count(star, "matches"));
+    CaseResult star_path;
+    for (int step : {1, k}) {
+      for (const char* drawing : kDrawings) {
+        if (step == k && k == 1) {
+          row.push_back("-");
+          continue;
+        }
+        CaseResult r;
+        run(n, step, drawing, r);
+        row.push_back(wall(r));
+        if (step == k && std::string(drawing) == "path") star_path = r;
+      }
+    }
+    if (k > 1 && star_path.wall_ms_.count_) {
+      row.push_back(fixed(star_path.cpu_ms_.median_, 1));
+      row.push_back(document_count(star_path, "samples"));
+      row.push_back(document_count(star_path, "matches"));
+    } else {
+      for (int c = 0; c < 3; ++c) row.push_back("-");
     }
     t.add(row);
   }
-  out << "\nStar series: regular star polygons {N/k} as one closed path (k = 1: the polygon; k = N/2 rounded down "
-         "to a step coprime with N), each `vecsym detect --format=json --timing FILE` once; wall and CPU ms\n";
+  out << "\nStar series: regular star polygons {N/k} (k = 1: the polygon; k = N/2 rounded down to a step "
+         "coprime with N) drawn as one closed path, as N one-edge paths and as N <use> clones of one spike; "
+         "each `vecsym detect --format=json --timing FILE` once; wall ms\n";
   t.print(out);
   return result;
 }

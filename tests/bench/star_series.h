@@ -1,7 +1,8 @@
 #pragma once
-/// The star series: regular star polygons {N/k}, one closed path through the N corners, for the
-/// plain polygon (k = 1) and the spikiest star (k = N/2 rounded down to a step coprime with N),
-/// each run once through `vecsym detect` with the default options.
+/// The star series: regular star polygons {N/k}, for the plain polygon (k = 1) and the spikiest
+/// star (k = N/2 rounded down to a step coprime with N), each drawn as one closed path through
+/// the N corners, as N one-edge paths and as N <use> clones of one spike, each run once through
+/// `vecsym detect` with the default options.
 #include <optional>
 #include <ostream>
 #include <string>
@@ -17,7 +18,7 @@ struct StarSeriesResult {
   std::string slowest_;           ///< "{N/k}" of the slowest
 };
 
-/// Writes {N/k} for N = first … last with `scene_exe --star N K FILE` into the config's scratch
+/// Writes {N/k} for N = first … last with `scene_exe --star N K FILE DRAWING` into the config's scratch
 /// folder, runs each and prints one line per N.
 StarSeriesResult run_star_series(int first, int last, const std::string& scene_exe, const BenchConfig& config,
                                  std::ostream& out);

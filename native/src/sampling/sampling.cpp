@@ -13,6 +13,7 @@
 #include <cassert>
 #include <cmath>
 
+#include <2geom/bezier-curve.h>
 #include <2geom/curve.h>
 #include <2geom/transforms.h>
 
@@ -45,12 +46,14 @@ struct SegmentTable {
   const Geom::Curve* curve_ = nullptr;
   double start_ = 0.0;             ///< arc length of the path at the segment start
   std::vector<double> cumulative_; ///< cumulative_[k] = length over t ∈ [0, k/m]
+  bool straight_ = false;          ///< a line segment: time is proportional to arc length
   double length() const { return cumulative_.back(); }
 
   /// Time t at arc length s ∈ [0, length()] from the segment start.
   double time_at(double s) const {
     const std::size_t m = cumulative_.size() - 1;
     s = std::clamp(s, 0.0, length());
+    if (straight_) return length() > 0 ? s / length() : 0.0;
     std::size_t k = std::upper_bound(cumulative_.begin(), cumulative_.end(), s) -
                     cumulative_.begin();
     k = std::clamp<std::size_t>(k, 1, m) - 1;
@@ -71,6 +74,11 @@ SegmentTable make_table(const Geom::Curve& curve, double start, double spacing) 
   SegmentTable table;
   table.curve_ = &curve;
   table.start_ = start;
+  if (dynamic_cast<const Geom::LineSegment*>(&curve)) {  // exact, and the common case of straight-line art
+    table.straight_ = true;
+    table.cumulative_ = {0.0, Geom::L2(curve.finalPoint() - curve.initialPoint())};
+    return table;
+  }
   const double rough = curve_length(curve, spacing * 0.01);
   const std::size_t m =
       std::clamp<std::size_t>(std::size_t(std::ceil(4.0 * rough / spacing)), 8, 1u << 16);

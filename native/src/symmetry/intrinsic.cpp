@@ -35,6 +35,10 @@ constexpr double kNodeCornerTurn = 0.1 * kPi / 180.0;
 /// probes' tolerance. Only the centroid's error moves them, and a small turn moves that little.
 constexpr double kCornerShare = 0.25;
 
+/// A rotation that held on the probes at the tight tolerance starts its verification at this
+/// many times it (two growths and refits instead of five from d_ε).
+constexpr double kStartShare = 3.0;
+
 /// Every `stride`-th sample of `figure`, at most kProbes of them.
 std::vector<std::uint32_t> probes_of(const std::vector<std::uint32_t>& figure) {
   std::vector<std::uint32_t> out;
@@ -170,10 +174,14 @@ std::vector<Candidate> Detector::intrinsic_groups(Marks& marks) const {
       trial.params_.angle_ = 360.0 / n;
       trial.seeds_ = figure;
       trial.intrinsic_ = true;
-      if (!verify(trial, marks)) continue;
+      // It held on the probes at the tight tolerance: verified as it is, and else refitted from
+      // near it (the centroid of a sampled figure is off by a little).
+      const Candidate exact = trial;
+      if (!verify(trial, marks, tight_) && !verify(trial = exact, marks, kStartShare * tight_)) continue;
       // The order from the turn that held on the corners, not from the refitted one: on a
-      // polygon close to round, the refit slides along the sides.
-      const int order = cyclic_order(trial.params_.center_, 360.0 / n, sorted(trial.a_));
+      // polygon close to round, the refit slides along the sides. Its powers are tried on the
+      // probes of the patch: exact turns of a figure that held on its corners.
+      const int order = cyclic_order(trial.params_.center_, 360.0 / n, probes_of(sorted(trial.a_)));
       if (order < kMinOrder) continue;
       trial.order_ = order;
       trial.params_.angle_ = 360.0 / order;
@@ -182,18 +190,27 @@ std::vector<Candidate> Detector::intrinsic_groups(Marks& marks) const {
     }
     if (rotation.order_ == 0) continue;
     // A mirror through the centre crosses the figure at right angles, where the distance to the
-    // centre is extreme: tried through the farthest sample, then the nearest, on the probes within
-    // d_ε (the sample lies up to half a spacing off the crossing; verification refits the axis).
+    // centre is extreme: tried through the farthest and the nearest corner (path nodes, exact),
+    // then through the farthest and the nearest sample, on the probes (a sample lies up to half
+    // a spacing off the crossing: within d_ε; verification refits the axis).
     const Point centre = rotation.params_.center_;
-    std::uint32_t far = figure.front(), near = figure.front();
-    for (std::uint32_t i : figure) {
-      const double r = Geom::L2sq(s_.point(i) - centre);
-      if (r > Geom::L2sq(s_.point(far) - centre)) far = i;
-      if (r < Geom::L2sq(s_.point(near) - centre)) near = i;
-    }
+    std::vector<Point> through;
+    auto extremes = [&](const auto& points, auto at) {
+      if (points.empty()) return;
+      Point far = at(points.front()), near = far;
+      for (const auto& p : points) {
+        const double r = Geom::L2sq(at(p) - centre);
+        if (r > Geom::L2sq(far - centre)) far = at(p);
+        if (r < Geom::L2sq(near - centre)) near = at(p);
+      }
+      through.push_back(far);
+      through.push_back(near);
+    };
+    extremes(corners, [](Point p) { return p; });
+    extremes(figure, [&](std::uint32_t i) { return s_.point(i); });
     out.push_back(std::move(rotation));
-    for (std::uint32_t through : {far, near}) {
-      const Point d = s_.point(through) - centre;
+    for (Point on : through) {
+      const Point d = on - centre;
       if (!(Geom::L2(d) > eps_)) continue;
       Candidate mirror;
       mirror.params_.type_ = SymmetryType::kReflection;
@@ -203,9 +220,17 @@ std::vector<Candidate> Detector::intrinsic_groups(Marks& marks) const {
       const Point nu(-std::sin(a), std::cos(a));
       mirror.params_.angle_ = angle;
       mirror.params_.offset_ = Geom::dot(centre, nu) - Geom::dot(ref_, nu);
-      if (!holds(transform_of(mirror.params_, ref_), eps_)) continue;
+      const Affine t = transform_of(mirror.params_, ref_);
       mirror.seeds_ = figure;
-      if (!verify(mirror, marks)) continue;
+      const Candidate axis = mirror;
+      if (holds(t, tight_) && verify(mirror, marks, tight_)) {
+        out.push_back(std::move(mirror));
+        break;
+      }
+      mirror = axis;
+      const double start = holds(t, kStartShare * tight_) ? kStartShare * tight_ : eps_;
+      if (start == eps_ && !holds(t, eps_)) continue;
+      if (!verify(mirror, marks, start)) continue;
       out.push_back(std::move(mirror));
       break;
     }

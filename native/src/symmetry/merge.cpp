@@ -154,7 +154,13 @@ std::vector<Candidate> Detector::merge_rotations(std::vector<Candidate> in) cons
     std::vector<std::uint32_t> own = base.a_;
     std::sort(own.begin(), own.end());
     bool whole = false;  // the order holds on the patches of the whole group
+    // A figure's own group (intrinsic_groups) has its order already.
     for (const std::vector<std::uint32_t>* on : {&patch, &own}) {
+      if (base.intrinsic_ && base.order_ > 0) {
+        order = base.order_;
+        whole = true;
+        break;
+      }
       order = cyclic_order(base.params_.center_, angle, *on);
       whole = order && on == &patch;
       if (order || on == &own || own.size() == patch.size()) break;

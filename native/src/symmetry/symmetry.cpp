@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include <Eigen/Dense>
@@ -69,6 +70,9 @@ std::vector<Symmetry> Detector::run() {
   // no symmetry of the figure, and is not verified.
   std::map<std::size_t, Point> figure_centre;  // shape -> centre
   std::vector<char> sole(cyclic.size(), 0);    // per centre: of a figure that is one shape
+  std::vector<char> whole(cyclic.size(), 0);   // per centre: of a group verified on all the art
+  for (std::size_t q = 0, r = 0; q < intrinsic.size(); ++q)
+    if (intrinsic[q].params_.type_ == SymmetryType::kRotation) whole[r++] = intrinsic[q].seeds_.size() == s_.size();
   for (const Candidate& c : intrinsic) {
     if (c.params_.type_ != SymmetryType::kRotation) continue;
     const std::size_t shape = shape_[curve_of(c.seeds_.front())];
@@ -155,6 +159,21 @@ std::vector<Symmetry> Detector::run() {
     }
   }
   later.clear();
+  // About the centre of a group verified on all the art, a rotation θ is a symmetry of a part
+  // exactly where its residual θ − m·360/n (the nearest power taken off) is one of another part:
+  // modes with one residual are verified one for all (the one of most seeds first), and the
+  // others only where it holds. A star of straight strokes drawn as clones gives dozens of
+  // modes half a step between powers, where strokes slide along strokes; they fail as one.
+  std::map<std::pair<std::size_t, long>, std::vector<std::size_t>> residual;  // (centre, bucket) -> modes
+  auto residual_class = [&](const Params& p) -> std::optional<std::pair<std::size_t, long>> {
+    for (std::size_t q = 0; q < intrinsic_centres; ++q) {
+      const auto& [centre, n] = cyclic[q];
+      if (!whole[q] || !(Geom::L2(centre - p.center_) < 2 * eps_)) continue;
+      const double step = 360.0 / n, r = p.angle_ - std::round(p.angle_ / step) * step;
+      return std::pair{q, long(std::lround(r / order_tolerance(n)))};
+    }
+    return std::nullopt;
+  };
   std::vector<std::vector<std::size_t>> through(cyclic.size());  // mirror modes through each centre
   for (std::size_t k = 0; k < modes.size(); ++k) {
     const SymmetryType type = kTypes[modes[k].first];
@@ -162,7 +181,9 @@ std::vector<Symmetry> Detector::run() {
     const Params& p = c.params_;
     if (within_figure(c)) continue;
     if (type == SymmetryType::kRotation && !is_head[k]) {
-      if (!implied(p)) later.push_back(k);
+      if (implied(p)) continue;
+      if (const auto bucket = residual_class(p)) residual[*bucket].push_back(k);
+      else later.push_back(k);
     } else if (type == SymmetryType::kReflection) {
       const Affine t = transform_of(p, ref_);
       long on = -1;
@@ -172,7 +193,20 @@ std::vector<Symmetry> Detector::run() {
       else through[std::size_t(on)].push_back(k);
     }
   }
+  std::vector<std::size_t> behind;  // modes whose residual's representative is verified first
+  for (auto& [bucket, list] : residual) {
+    std::stable_sort(list.begin(), list.end(), [&](std::size_t x, std::size_t y) {
+      return per_type[modes[x].first][modes[x].second].seeds_.size() >
+             per_type[modes[y].first][modes[y].second].seeds_.size();
+    });
+    later.push_back(list.front());
+  }
+  std::sort(later.begin(), later.end());
   verify_all(later);
+  for (const auto& [bucket, list] : residual)
+    if (passed[list.front()]) behind.insert(behind.end(), list.begin() + 1, list.end());
+  std::sort(behind.begin(), behind.end());
+  verify_all(behind);
   // Through each centre, the mirrors with the most seeds first, in batches of 1, 2, 4, … until
   // one verifies: it and the rotation imply the others.
   for (std::vector<std::size_t>& list : through)

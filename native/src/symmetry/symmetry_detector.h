@@ -137,8 +137,11 @@ class Detector {
   Affine refit(SymmetryType type, const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b,
                const std::vector<Point>& foot, const Affine& current) const;
 
-  /// Verify a mode: grow, refit, regrow; fill patches, score and final parameters.
-  bool verify(Candidate& c, Marks& marks) const;
+  /// Verify a mode: grow, refit, regrow; fill patches, score and final parameters. The first
+  /// growth uses `start` (0: d_ε), the tolerance the mode is known to hold within; each next one
+  /// a third of it, down to the tight tolerance; a mode that holds within the tight tolerance
+  /// (`start` ≤ it) is not refitted, and its patches are grown once.
+  bool verify(Candidate& c, Marks& marks, double start = 0.0) const;
   /// Figures of high order (intrinsic.cpp): per closed shape, and for the whole art, the largest
   /// n ≥ 3 whose rotation by 360/n about the centroid maps the figure onto itself,
   /// verified, with order_ set, and a mirror through its centre when one holds. Their modes

@@ -118,7 +118,7 @@ Affine Detector::refit(SymmetryType type, const std::vector<std::uint32_t>& a, c
   return t;
 }
 
-bool Detector::verify(Candidate& c, Marks& marks) const {
+bool Detector::verify(Candidate& c, Marks& marks, double start) const {
   const SymmetryType type = c.params_.type_;
   Affine t = transform_of(c.params_, ref_);
   std::vector<std::uint32_t> a, b;
@@ -127,9 +127,11 @@ bool Detector::verify(Candidate& c, Marks& marks) const {
   // refit from loose correspondences can be off by more than the tight tolerance), one refit
   // there, and the final patches grown with it: 6 growths (8 before, with a second round at
   // d_ε and at the tight tolerance; the evaluation suites give the same numbers without them).
-  std::vector<double> schedule = {eps_};
-  for (double tol = eps_ / 3; tol > tight_; tol /= 3) schedule.push_back(tol);
-  schedule.push_back(tight_);
+  const double first = start > 0 ? std::clamp(start, tight_, eps_) : eps_;
+  std::vector<double> schedule = {first};
+  for (double tol = first / 3; tol > tight_; tol /= 3) schedule.push_back(tol);
+  if (first > tight_) schedule.push_back(tight_);
+  if (start > 0 && start <= tight_) schedule.clear();  // exact already: the final growth alone
   for (double tol : schedule) {
     if (!grow(t, tol, c.seeds_, a, b, foot, marks) || a.size() < 3) return false;
     t = refit(type, a, b, foot, t);
