@@ -169,6 +169,18 @@ class ElementFinder {
   /// Every further free curve overlapping the element that t carries (almost) wholly onto one
   /// other curve joins it (a leaf's veins). With a new partner (`partner` < 0) the image must be
   /// free and joins `q`; with an existing one, the image must belong to it.
+  /// Do p (sorted) and q share a sample (a curve mapped onto itself is a symmetry of one element,
+  /// not a pair of elements), or does q overlap an element already made?
+  bool overlap_or_owned(const SampleSet& p, SampleSet q) const {
+    std::sort(q.begin(), q.end());  // a span across the start of a closed run wraps
+    SampleSet common;
+    std::set_intersection(p.begin(), p.end(), q.begin(), q.end(), std::back_inserter(common));
+    if (!common.empty()) return true;
+    for (std::uint32_t k : q)
+      if (owner_[k] >= 0) return true;
+    return false;
+  }
+
   void add_curves(SampleSet& p, SampleSet& q, const Affine& t, long partner) const {
     Geom::Rect b(s_.point(p.front()), s_.point(p.front()));
     for (std::uint32_t k : p) b.expandTo(s_.point(k));
@@ -192,7 +204,8 @@ class ElementFinder {
       for (std::size_t k = run.begin_; k < run.end_ && contained; ++k) contained = inside.contains(s_.point(k));
       if (!contained) continue;
       std::map<std::uint32_t, std::vector<std::uint32_t>> targets;  // image run -> hits
-      std::size_t mapped = 0;
+      std::size_t mapped = 0, missed = 0;
+      const double may_miss = (1.0 - kWholeCurveShare) * double(run.size());
       bool ok = true;
       for (std::size_t k = run.begin_; k < run.end_ && ok; ++k) {
         if (owner_[k] >= 0) ok = false;
@@ -200,7 +213,9 @@ class ElementFinder {
         if (maps(std::uint32_t(k), t, hit)) {
           ++mapped;
           targets[s_.run_[hit]].push_back(hit);
-          if (owner_[hit] != partner) ok = false;
+          if (owner_[hit] != partner || targets.size() > 1) ok = false;
+        } else if (double(++missed) > may_miss) {
+          ok = false;  // too few can map now
         }
       }
       if (!ok || targets.size() != 1 || mapped < kWholeCurveShare * double(run.size())) continue;
@@ -376,15 +391,13 @@ class ElementFinder {
     }
     SampleSet q = span(s_.run_[m.j_], hits);
     if (same_run && !apart_on_run(p, q)) return;
+    // add_curves below only adds to p and q: a pair that overlaps already, or whose image lies
+    // on an element made, is refused before the refit and the search for curves.
+    if (overlap_or_owned(p, q)) return;
     const Affine grown = t;  // the lengths are checked against the match's own scale
     t = refined(p, q, t);
     add_curves(p, q, t, -1);
-    // A curve mapped onto itself is a symmetry of one element, not a pair of elements.
-    SampleSet common;
-    std::set_intersection(p.begin(), p.end(), q.begin(), q.end(), std::back_inserter(common));
-    if (!common.empty()) return;
-    for (std::uint32_t k : q)
-      if (owner_[k] >= 0) return;  // overlaps an element already made
+    if (overlap_or_owned(p, q)) return;
     if (length_of(p) < options_.min_length_ * s_.scale_.scene_size_ || !lengths_agree(p, q, grown)) return;
     const std::size_t a = add_element(p);
     const std::size_t b = add_element(q);
