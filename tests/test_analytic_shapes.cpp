@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <functional>
 #include <set>
+#include <tuple>
 
 #include "support/edit_checks.h"
 #include "support/files.h"
@@ -179,17 +180,20 @@ TEST_CASE("analytic: polka-dot lattices name their wallpaper group") {
   struct Lattice {
     Point a_, b_;
     const char* group_;
+    double radius_ = 14;  ///< a dot of 3 gets two or three samples: its centre decides
   };
   const Lattice lattices[] = {{Point(100, 0), Point(0, 100), "p4m"},
                               {Point(80, 0), Point(0, 130), "pmm"},
-                              {Point(100, 0), Point(50, 86.6025), "p6m"}};
+                              {Point(100, 0), Point(50, 86.6025), "p6m"},
+                              {Point(100, 0), Point(0, 100), "p4m", 3},
+                              {Point(100, 0), Point(50, 86.6025), "p6m", 3}};
   for (const Lattice& l : lattices) {
-    INFO(l.group_);
+    INFO(l.group_ << " dots of radius " << l.radius_);
     std::string body;
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 5; ++j) {
         const Point p = Point(150, 150) + double(i) * l.a_ + double(j) * l.b_;
-        body += circle_as("circle", p.x(), p.y(), 14);
+        body += circle_as("circle", p.x(), p.y(), l.radius_);
       }
     const Detection d = run_detect(svg_of(body));
     CHECK(d.elements_.elements_.size() == 30);
@@ -197,6 +201,29 @@ TEST_CASE("analytic: polka-dot lattices name their wallpaper group") {
     CHECK(d.patterns_[0].kind_ == PatternKind::kWallpaper);
     CHECK(d.patterns_[0].group_ == l.group_);
     CHECK(count_of(d, SymmetryType::kTranslation) == 2);
+  }
+}
+
+TEST_CASE("analytic: hatching, a ladder's rungs and stripes are friezes of group p2mm") {
+  std::string hatching, ladder = "<path d=\"M 100 100 L 100 700\"/><path d=\"M 200 100 L 200 700\"/>", stripes;
+  for (int k = 0; k < 10; ++k) {
+    const double x = 100 + 60.0 * k, y = 130 + 60.0 * k;
+    hatching += "<path d=\"M " + std::to_string(x) + " 100 L " + std::to_string(x) + " 200\"/>";
+    ladder += "<path d=\"M 100 " + std::to_string(y) + " L 200 " + std::to_string(y) + "\"/>";
+  }
+  for (int k = 0; k < 12; ++k) stripes += "<line x1=\"100\" x2=\"900\" y1=\"" + std::to_string(100 + 40 * k) +
+                                          "\" y2=\"" + std::to_string(100 + 40 * k) + "\"/>";
+  for (const auto& [name, body, period] : {std::tuple{"hatching", hatching, Point(60, 0)},
+                                           std::tuple{"ladder", ladder, Point(0, 60)},
+                                           std::tuple{"stripes", stripes, Point(0, 40)}}) {
+    INFO(name);
+    const Detection d = run_detect(svg_of(body));
+    REQUIRE(d.patterns_.size() == 1);
+    CHECK(d.patterns_[0].kind_ == PatternKind::kFrieze);
+    CHECK(d.patterns_[0].group_ == "p2mm");
+    REQUIRE(d.patterns_[0].vectors_.size() == 1);
+    const Point v = d.patterns_[0].vectors_[0];
+    CHECK(std::min(Geom::distance(v, period), Geom::distance(v, -period)) < 0.5);
   }
 }
 

@@ -85,24 +85,30 @@ std::vector<TranslationGroup> group_translations(const Samples& samples, const s
 }
 
 /// The group's runs split into parts that lie apart (two patterns that share a translation
-/// vector are reported as one translation): runs are linked through neighbouring grid cells of
-/// the shortest translation's length (consecutive copies along it fall in neighbouring cells;
-/// parts more than 2√2 periods apart stay apart), and each part keeps
+/// vector are reported as one translation): runs are linked through neighbouring grid cells a
+/// little longer than the group's periods (its translations up to twice the shortest; consecutive
+/// copies fall in neighbouring cells; parts more than 2√2 periods apart stay apart), and each part keeps
 /// the group's translations; the largest kMaxParts parts, in order of their first run.
 std::vector<TranslationGroup> apart(const TranslationGroup& tg, const std::vector<Symmetry>& symmetries, const Samples& samples) {
-  double shortest = 0;
+  double shortest = 0, period = 0;
   for (std::size_t i : tg.symmetries_) {
     const double len = Geom::L2(symmetries[i].vector_);
     if (shortest == 0 || len < shortest) shortest = len;
   }
-  const double cell = std::max(shortest, 2 * samples.spacing_);
+  // The longest period up to twice the shortest (a rectangular lattice's second side), and a
+  // little over it: copies one period apart never fall two cells apart by rounding.
+  for (std::size_t i : tg.symmetries_) {
+    const double len = Geom::L2(symmetries[i].vector_);
+    if (len <= 2 * shortest) period = std::max(period, len);
+  }
+  const double cell = 1.01 * std::max(period, 2 * samples.spacing_);
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   for (std::uint32_t r : tg.runs_)
     for (std::size_t i = samples.runs_[r].begin_; i < samples.runs_[r].end_; ++i)
       x0 = std::min(x0, samples.x_[i]), y0 = std::min(y0, samples.y_[i]), x1 = std::max(x1, samples.x_[i]), y1 = std::max(y1, samples.y_[i]);
   const long nx = std::min(4096L, long((x1 - x0) / cell) + 1), ny = std::min(4096L, long((y1 - y0) / cell) + 1);
   if (tg.runs_.empty() || nx * ny > 4'000'000) return {tg};
-  const double cx = double(nx) / std::max(x1 - x0 + 1e-9, cell), cy = double(ny) / std::max(y1 - y0 + 1e-9, cell);
+  const double cx = 1.0 / cell, cy = cx;  // cells of one size, not the extent spread over them
   // Union-find over cells: a run joins the cells its samples fall in; neighbouring occupied cells join.
   std::vector<long> parent(std::size_t(nx * ny), -1);
   auto root = [&](long a) {
@@ -467,7 +473,29 @@ std::vector<Pattern> find_patterns(const Scene& scene, const Samples& samples, c
     lattice = refined_lattice(lattice, samples, index, members, options);
     if (!lattice.two_ && second_generator(lattice, samples, index, members, options))
       lattice = refined_lattice(lattice, samples, index, members, options);
-    const Verifier verifier(samples, index, members, lattice, options, kIsometryShare);
+    // The elements whose samples lie (mostly) on the pattern's runs.
+    std::vector<std::size_t> pattern_elements;
+    for (std::size_t e = 0; e < elements.elements_.size(); ++e) {
+      std::size_t in = 0, all = 0;
+      for (const SampleRange& r : elements.elements_[e].ranges_) {
+        const SampleRun& run = samples.runs_[r.run_];
+        const std::size_t n = r.end_ >= r.begin_ ? r.end_ - r.begin_ : (run.end_ - r.begin_) + (r.end_ - run.begin_);
+        all += n;
+        if (tg.runs_.count(std::uint32_t(r.run_))) in += n;
+      }
+      if (all > 0 && 2 * in > all) pattern_elements.push_back(e);
+    }
+    Verifier verifier(samples, index, members, lattice, options, kIsometryShare);
+    {
+      std::vector<Point> centres;
+      bool dots = !pattern_elements.empty();
+      for (std::size_t e : pattern_elements) {
+        const Element& el = elements.elements_[e];
+        centres.push_back(el.centroid_);
+        dots = dots && el.free_rotation_ && el.class_ == elements.elements_[pattern_elements.front()].class_;
+      }
+      verifier.set_centres(std::move(centres), dots);
+    }
     if (!lattice.two_) {
       // A frieze needs min_periods_ periods along its translation.
       const Point d = lattice.t1_ / Geom::L2(lattice.t1_);
@@ -536,17 +564,7 @@ std::vector<Pattern> find_patterns(const Scene& scene, const Samples& samples, c
           break;
         }
     }
-    // The elements whose samples lie (mostly) on the pattern's runs.
-    for (std::size_t e = 0; e < elements.elements_.size(); ++e) {
-      std::size_t in = 0, all = 0;
-      for (const SampleRange& r : elements.elements_[e].ranges_) {
-        const SampleRun& run = samples.runs_[r.run_];
-        const std::size_t n = r.end_ >= r.begin_ ? r.end_ - r.begin_ : (run.end_ - r.begin_) + (r.end_ - run.begin_);
-        all += n;
-        if (tg.runs_.count(std::uint32_t(r.run_))) in += n;
-      }
-      if (all > 0 && 2 * in > all) p.elements_.push_back(e);
-    }
+    p.elements_ = std::move(pattern_elements);
     out.push_back(std::move(p));
   }
   return out;

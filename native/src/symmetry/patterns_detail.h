@@ -94,6 +94,13 @@ class Verifier {
   /// samples), refined and verified, best agreement first; at most `cap`. With `verify` false,
   /// the refined candidates are returned whether they hold or not.
   std::vector<Iso> find(const Iso& linear, int cap, bool verify = true) const;
+  /// The centres of the pattern's elements (centroids, and circles' centres): an isometry that
+  /// maps elements onto elements maps centres onto centres, so u = c_q − L·c_p proposes
+  /// translation parts where the curves give no votes (straight strokes) or the centres decide.
+  /// With `decisive`, the pattern's elements are congruent circles (or concentric rings), which
+  /// any isometry that maps centres onto centres maps onto each other: holds() then tests the
+  /// centres, exact where a dot of a few samples is not.
+  void set_centres(std::vector<Point> centres, bool decisive);
   /// Share (by weight) of the tested samples that the map sends onto the art; `tested` is the
   /// share of the subset whose images fall inside the region.
   double agreement(const Iso& map, double tol, double& tested) const;
@@ -117,6 +124,10 @@ class Verifier {
   std::vector<std::uint32_t> members_;  ///< the pattern's samples, ascending
   std::vector<std::uint32_t> subset_;   ///< at most kMaxTested of them, evenly spread
   std::vector<std::uint32_t> refs_;     ///< reference samples for voting
+  std::vector<Point> centres_;          ///< element centres (set_centres), sorted by x
+  bool decisive_ = false;               ///< the centres decide (set_centres)
+  /// Share of the centres whose images inside the region land on a centre (−1: none inside).
+  double centre_agreement(const Iso& map) const;
   Lattice lattice_;
   Region region_;
   PatternOptions options_;

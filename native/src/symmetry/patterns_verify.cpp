@@ -232,7 +232,32 @@ double Verifier::agreement(const Iso& map, double tol, double& tested) const {
   return in > 0 ? hit / in : 0;
 }
 
+void Verifier::set_centres(std::vector<Point> centres, bool decisive) {
+  std::sort(centres.begin(), centres.end(), [](Point a, Point b) { return a.x() < b.x(); });
+  centres_ = std::move(centres);
+  decisive_ = decisive && centres_.size() >= 3;
+}
+
+double Verifier::centre_agreement(const Iso& map) const {
+  std::size_t inside = 0, hit = 0;
+  for (Point c : centres_) {
+    const Point q = map.apply(c);
+    if (!region_.inside(q)) continue;
+    ++inside;
+    auto it = std::lower_bound(centres_.begin(), centres_.end(), q.x() - tol_,
+                               [](Point a, double x) { return a.x() < x; });
+    bool near = false;
+    for (; it != centres_.end() && it->x() <= q.x() + tol_ && !near; ++it) near = Geom::L2(*it - q) <= tol_;
+    hit += near;
+  }
+  return inside ? double(hit) / double(inside) : -1.0;
+}
+
 bool Verifier::holds(const Iso& map) const {
+  if (decisive_) {
+    const double a = centre_agreement(map);
+    return a >= threshold_ && a * double(centres_.size()) >= 3;
+  }
   double tested = 0;
   const double a = agreement(map, tol_, tested);
   return tested >= kMinTested && a >= threshold_;
@@ -273,7 +298,44 @@ Iso Verifier::refine(Iso map) const {
 
 std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
   std::vector<Iso> out;
-  if (refs_.size() < 3) return out;
+  std::vector<std::pair<double, Iso>> proposals;  // (−agreement, map)
+  auto propose = [&](Point u) {
+    Iso map = linear;
+    map.u = u;
+    map = centred(refine(centred(map)));
+    double tested = 0;
+    const double a = agreement(map, tol_, tested);
+    proposals.push_back({tested >= kMinTested ? -a : 0.0, map});
+  };
+  auto rank = [&]() {
+    std::stable_sort(proposals.begin(), proposals.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t k = 0; k < proposals.size() && int(out.size()) < cap; ++k) {
+      const Iso& map = proposals[k].second;
+      if (!verify || holds(map)) out.push_back(map);
+    }
+  };
+  // From the element centres, where the curves cannot vote (straight strokes) or the centres
+  // decide (dots): the one nearest the pattern's centroid onto each, modulo the lattice, one
+  // proposal per distinct translation part. Elsewhere the votes of the curves propose: a motif
+  // nearly symmetric in itself has centres that propose maps the art only nearly has.
+  if (!centres_.empty() && (refs_.size() < 3 || decisive_)) {
+    const Point anchor = *std::min_element(centres_.begin(), centres_.end(), [&](Point a, Point b) {
+      return Geom::L2sq(a - centroid_) < Geom::L2sq(b - centroid_);
+    });
+    const Point image = linear.linear(anchor);
+    std::vector<Point> parts;
+    for (Point q : centres_) {
+      const Point u = lattice_.reduce(q - image);
+      bool seen = false;
+      for (Point v : parts) seen = seen || lattice_.contains(u - v, tol_);
+      if (!seen && parts.size() < kProposals) parts.push_back(u);
+    }
+    for (Point u : parts) propose(u);
+  }
+  if (refs_.size() < 3) {
+    rank();
+    return out;
+  }
   // Votes for u = q − L·p over pairs (reference p, sample q) of like curvature and normal line,
   // binned in lattice coordinates modulo the lattice (one bin ≈ one sample spacing).
   const double period = Geom::L2(lattice_.t1_);
@@ -330,9 +392,9 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
   // votes (one per reference), refined, and ranked by agreement: on dense ornament nearly every
   // bin gets most votes, so the vote only proposes and the art decides.
   std::vector<std::pair<long, long>> taken;
-  std::vector<std::pair<double, Iso>> proposals;  // (−agreement, map)
+  const std::size_t from_centres = proposals.size();
   for (const auto& [neg, bin] : scored) {
-    if (-neg < need || proposals.size() >= kProposals) break;
+    if (-neg < need || proposals.size() >= from_centres + kProposals) break;
     bool near = false;
     for (const auto& t : taken) {
       const long dx = std::min((bin.first - t.first + b1) % b1, (t.first - bin.first + b1) % b1);
@@ -357,18 +419,9 @@ std::vector<Iso> Verifier::find(const Iso& linear, int cap, bool verify) const {
           ++n;
         }
       }
-    Iso map = linear;
-    map.u = sum / double(n);
-    map = centred(refine(centred(map)));
-    double tested = 0;
-    const double a = agreement(map, tol_, tested);
-    proposals.push_back({tested >= kMinTested ? -a : 0.0, map});
+    propose(sum / double(n));
   }
-  std::stable_sort(proposals.begin(), proposals.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (std::size_t k = 0; k < proposals.size() && int(out.size()) < cap; ++k) {
-    const Iso& map = proposals[k].second;
-    if (!verify || holds(map)) out.push_back(map);
-  }
+  rank();
   return out;
 }
 
