@@ -10,6 +10,7 @@
 
 #include "vecsym/elements.h"
 #include "vecsym/geometry.h"
+#include "vecsym/patterns.h"
 #include "vecsym/sampling.h"
 
 namespace vecsym {
@@ -88,6 +89,9 @@ struct ArrangementOptions {
   /// A group's members are each other's nearest partners by this margin: the partner is nearer
   /// than this fraction of the next candidate (default 0.6).
   double group_margin_ = 0.6;
+  /// Rows of a lattice (arrange_lattice_rows()): a wallpaper pattern's elements are arranged
+  /// in its rows, not in the chains of §4.4, which fragment a grid (default on).
+  bool lattice_rows_ = true;
   /// Arrangements whose evidence (rate_arrangements()) is below this are not reported (default
   /// 0.5; 0 reports every chain found).
   double min_confidence_ = 0.5;
@@ -132,5 +136,15 @@ std::vector<Arrangement> find_arrangements(const Elements& elements,
 /// below options.min_confidence_.
 void rate_arrangements(std::vector<Arrangement>& arrangements, const Elements& elements,
                        const Samples& samples, const ArrangementOptions& options = {});
+
+/// Rows of a lattice, past §4.4–4.7 (whose chains fragment a grid, where every element has
+/// neighbours at the base spacing in two directions): for each wallpaper pattern of one class
+/// (one motif repeated; a tile of many classes keeps its chains), its elements
+/// chained along its shortest lattice vector (a successor within 5% of that vector of c + t, of
+/// the same class and frame) give one linear arrangement per row of at least min_elements_;
+/// they replace the arrangements made of the pattern's elements alone. New ids continue after
+/// the largest one. Rows are the verified lattice's, so their confidence is 1.
+void arrange_lattice_rows(const std::vector<Pattern>& patterns, const Elements& elements,
+                          const ArrangementOptions& options, std::vector<Arrangement>& arrangements);
 
 }  // namespace vecsym

@@ -135,6 +135,8 @@ void visit_all(Options& o, Visit&& v) {
                &o.arrangement_.glide_});
   v(OptionInfo{"hierarchy", "find groups of elements of different classes repeated along paths (Fig. 13)",
                &o.arrangement_.hierarchy_});
+  v(OptionInfo{"lattice-rows", "arrange the elements of a wallpaper pattern in its rows",
+               &o.arrangement_.lattice_rows_});
   v(OptionInfo{"group-margin", "a group's partner is nearer than this fraction of the next candidate",
                &o.arrangement_.group_margin_});
 }

@@ -138,6 +138,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
       PatternOptions po = options.pattern_;
       po.deadline_ = deadline;
       d.patterns_ = find_patterns(d.scene_, d.samples_, d.symmetries_, d.elements_, po);
+      if (options.arrangements_ && options.arrangement_.lattice_rows_) arrange_lattice_rows(d.patterns_, d.elements_, limited.arrangement_, d.arrangements_);
       clock.lap("patterns");
     }
   }
