@@ -286,6 +286,8 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--exe", config.exe_, "the vecsym executable")->capture_default_str();
+  app.add_option("--detect-option", config.detect_options_,
+                 "an option added to every vecsym detect run, e.g. --detect-option=--analytic-shapes=false (repeatable)");
   app.add_option("--runs", config.runs_, "timed runs per case (median, min, max)")->capture_default_str();
   app.add_option("--stage-runs", stage_runs, "--timing runs per case for the stage table")->capture_default_str();
   app.add_option("--sizes", sizes, "generated scene sizes N")->delimiter(',')->capture_default_str();

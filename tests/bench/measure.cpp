@@ -81,6 +81,7 @@ std::vector<std::string> pipeline_order(std::vector<std::string> stages) {
 std::vector<std::string> detect_argv(const BenchConfig& config, const Case& c, bool timing) {
   std::vector<std::string> argv = {config.exe_, "detect", "--format=json"};
   if (timing) argv.push_back("--timing");
+  argv.insert(argv.end(), config.detect_options_.begin(), config.detect_options_.end());
   argv.insert(argv.end(), c.options_.begin(), c.options_.end());
   argv.push_back(c.path_);
   return argv;

@@ -22,6 +22,7 @@ struct BenchConfig {
   bool inkex_ = true;                ///< also time the inkex no-op
   std::string python_, inkex_dir_, inkex_script_;
   std::string scratch_dir_;          ///< where reports of the --timing runs go
+  std::vector<std::string> detect_options_;  ///< added to every `vecsym detect` (--detect-option)
 };
 
 struct Case {

@@ -14,6 +14,10 @@
 #include "parallel.h"
 
 namespace vecsym::symmetry_detail {
+namespace {
+/// Each growth of a verification uses this fraction of the tolerance of the one before.
+constexpr double kShrink = 5.0;
+}  // namespace
 
 bool Detector::grow(const Affine& t, double tolerance, const std::vector<std::uint32_t>& seeds,
           std::vector<std::uint32_t>& a, std::vector<std::uint32_t>& b, std::vector<Point>& foot,
@@ -129,7 +133,7 @@ bool Detector::verify(Candidate& c, Marks& marks, double start) const {
   // d_ε and at the tight tolerance; the evaluation suites give the same numbers without them).
   const double first = start > 0 ? std::clamp(start, tight_, eps_) : eps_;
   std::vector<double> schedule = {first};
-  for (double tol = first / 3; tol > tight_; tol /= 3) schedule.push_back(tol);
+  for (double tol = first / kShrink; tol > tight_; tol /= kShrink) schedule.push_back(tol);
   if (first > tight_) schedule.push_back(tight_);
   if (start > 0 && start <= tight_) schedule.clear();  // exact already: the final growth alone
   for (double tol : schedule) {
