@@ -133,6 +133,44 @@ TEST_CASE("a ring of twelve: one rotation of order 12 over all of them, also wit
   }
 }
 
+TEST_CASE("round figures: a ring of Bézier circles has no rotation; a clock face is order 12 with D_12",
+          "[symmetry-structure]") {
+  auto circle = [](double r) {
+    const double k = 0.5522847 * r, x = 500, y = 500;
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "<path d=\"M %g %g C %g %g %g %g %g %g C %g %g %g %g %g %g C %g %g %g %g %g %g C %g %g %g %g %g %g Z\"/>",
+                  x + r, y, x + r, y + k, x + k, y + r, x, y + r, x - k, y + r, x - r, y + k, x - r, y, x - r, y - k,
+                  x - k, y - r, x, y - r, x + k, y - r, x + r, y - k, x + r, y);
+    return std::string(buf);
+  };
+  auto svg = [](const std::string& body) {
+    return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1000\" height=\"1000\" viewBox=\"0 0 1000 1000\">"
+           "<g style=\"fill:none;stroke:#000;stroke-width:2\">" + body + "</g></svg>";
+  };
+  const std::string ring = circle(200) + circle(185);
+  std::string ticks;
+  for (int k = 0; k < 12; ++k) {
+    const double a = 2 * kPi * k / 12;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "<path d=\"M %.4f %.4f L %.4f %.4f\"/>", 500 + 150 * std::cos(a),
+                  500 + 150 * std::sin(a), 500 + 175 * std::cos(a), 500 + 175 * std::sin(a));
+    ticks += buf;
+  }
+  const Detection round = run_detect(svg(ring));
+  INFO(describe(round));
+  CHECK(count(round, SymmetryType::kRotation) == 0);
+  const Detection clock = run_detect(svg(ring + ticks));
+  INFO(describe(clock));
+  REQUIRE(count(clock, SymmetryType::kRotation) == 1);
+  for (const Symmetry& s : clock.symmetries_) {
+    if (s.type_ != SymmetryType::kRotation) continue;
+    CHECK(s.order_ == 12);
+    CHECK(s.dihedral_ == 12);
+    CHECK(Geom::L2(s.center_ - Point(500, 500)) < 1.0);
+  }
+}
+
 TEST_CASE("regular polygons and star polygons: order N and its N axes as D_N, nothing else",
           "[symmetry-structure]") {
   using vecsym::testing::StarDrawing;

@@ -186,6 +186,9 @@ std::vector<Candidate> Detector::merge_rotations(std::vector<Candidate> in) cons
       base.b_.insert(base.b_.end(), in[h].b_.begin(), in[h].b_.end());
       base.score_ = std::max(base.score_, in[h].score_);
     }
+    // A patch that the turn by half a step maps onto the art too is round about the centre (a
+    // circle, a ring drawn as Béziers): its continuous symmetry is no finding, at any order.
+    if (!base.intrinsic_ && round_about(base.params_.center_, 0.5 * unit, sorted(base.a_))) continue;
     if (order) {
       base.order_ = order;
       base.params_.angle_ = 360.0 / order;
@@ -194,6 +197,13 @@ std::vector<Candidate> Detector::merge_rotations(std::vector<Candidate> in) cons
     out.push_back(std::move(base));
   }
   return out;
+}
+
+bool Detector::round_about(Point centre, double angle_deg, const std::vector<std::uint32_t>& whole_patch) const {
+  std::vector<std::uint32_t> patch;
+  const std::size_t stride = std::max<std::size_t>(1, whole_patch.size() / 256);
+  for (std::size_t k = 0; k < whole_patch.size(); k += stride) patch.push_back(whole_patch[k]);
+  return coverage(rotation_about(centre, angle_deg / kDeg), patch) >= kRoundCoverage;
 }
 
 std::vector<Candidate> Detector::merge_translations(std::vector<Candidate> in) const {

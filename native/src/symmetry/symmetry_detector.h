@@ -194,6 +194,11 @@ class Detector {
   /// The smallest n with `angle` ≈ m·360/n, gcd(m, n) = 1, whose powers (rotations by k·360/n
   /// about `centre`) all map at least half of `patch` onto the art; 0 when there is none.
   int cyclic_order(Point centre, double angle, const std::vector<std::uint32_t>& whole_patch) const;
+  /// Does the turn by `angle_deg` about `centre` map most of the patch (kRoundCoverage of at most
+  /// 256 of its samples, evenly spread) onto the art? Asked of half a rotation's step, it tells
+  /// a round patch, which every turn maps, from one of order n.
+  bool round_about(Point centre, double angle_deg, const std::vector<std::uint32_t>& whole_patch) const;
+  static constexpr double kRoundCoverage = 0.9;
 
   /// Angle tolerance of order n: the option, but at most a tenth of the step 360/n, so that
   /// n and n + 1 stay apart for any order (the verification of every power decides between them).
