@@ -141,6 +141,9 @@ class Detector {
   /// growth uses `start` (0: d_ε), the tolerance the mode is known to hold within; each next one
   /// a third of it, down to the tight tolerance; a mode that holds within the tight tolerance
   /// (`start` ≤ it) is not refitted, and its patches are grown once.
+  /// Could the candidate's patches, once grown tighter, still reach the score? (score() on them,
+  /// against a share of min_score_.)
+  bool could_score(Candidate& c) const;
   bool verify(Candidate& c, Marks& marks, double start = 0.0) const;
   /// Figures of high order (intrinsic.cpp): per closed shape, and for the whole art, the largest
   /// n ≥ 3 whose rotation by 360/n about the centroid maps the figure onto itself,

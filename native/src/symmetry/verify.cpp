@@ -17,6 +17,9 @@ namespace vecsym::symmetry_detail {
 namespace {
 /// Each growth of a verification uses this fraction of the tolerance of the one before.
 constexpr double kShrink = 5.0;
+/// A patch grown with a refitted map whose score is below this share of the one needed stops the
+/// verification (the tighter growths after it only shrink patches).
+constexpr double kEarlyScoreShare = 0.8;
 }  // namespace
 
 bool Detector::grow(const Affine& t, double tolerance, const std::vector<std::uint32_t>& seeds,
@@ -127,17 +130,25 @@ bool Detector::verify(Candidate& c, Marks& marks, double start) const {
   Affine t = transform_of(c.params_, ref_);
   std::vector<std::uint32_t> a, b;
   std::vector<Point> foot;
-  // One round at d_ε from the mode, then the tolerance shrinks by thirds to the tight one (a
+  // One round at d_ε from the mode, then the tolerance shrinks by fifths to the tight one (a
   // refit from loose correspondences can be off by more than the tight tolerance), one refit
-  // there, and the final patches grown with it: 6 growths (8 before, with a second round at
-  // d_ε and at the tight tolerance; the evaluation suites give the same numbers without them).
+  // there, and the final patches grown with it: 5 growths (8, then 6 by thirds, before; the
+  // evaluation suites give the same numbers). A mode whose patch, once refitted, covers too
+  // little of its shapes to reach the score stops there: tighter growths only shrink it.
   const double first = start > 0 ? std::clamp(start, tight_, eps_) : eps_;
   std::vector<double> schedule = {first};
   for (double tol = first / kShrink; tol > tight_; tol /= kShrink) schedule.push_back(tol);
   if (first > tight_) schedule.push_back(tight_);
   if (start > 0 && start <= tight_) schedule.clear();  // exact already: the final growth alone
-  for (double tol : schedule) {
-    if (!grow(t, tol, c.seeds_, a, b, foot, marks) || a.size() < 3) return false;
+  for (std::size_t k = 0; k < schedule.size(); ++k) {
+    if (!grow(t, schedule[k], c.seeds_, a, b, foot, marks) || a.size() < 3) return false;
+    if (k == 1) {  // grown with a refitted map
+      Candidate trial = c;
+      trial.a_ = a;
+      trial.b_ = b;
+      trial.transform_ = t;
+      if (!could_score(trial)) return false;
+    }
     t = refit(type, a, b, foot, t);
   }
   if (!grow(t, tight_, c.seeds_, a, b, foot, marks)) return false;
@@ -147,6 +158,12 @@ bool Detector::verify(Candidate& c, Marks& marks, double start) const {
   c.a_ = a;
   c.b_ = b;
   return score(c);
+}
+
+bool Detector::could_score(Candidate& c) const {
+  c.score_ = 0.0;
+  score(c);
+  return c.score_ >= kEarlyScoreShare * o_.min_score_;
 }
 
 bool Detector::score(Candidate& c) const {
