@@ -42,6 +42,9 @@ constexpr int kRefitRounds = 3;
 constexpr double kMirrorBias = 1.5;
 /// Failed growths tried from one sample at most (later matches of it are skipped).
 constexpr int kMaxAttempts = 4;
+/// Failed growths onto one element at most: later ones onto it are skipped (a star drawn as clones
+/// of spikes whose edges lie on each other's makes hundreds, each mapping every curve nearby).
+constexpr int kMaxPartnerFailures = 32;
 /// Samples that make an element of a stretch of a longer curve, whatever its share of the curve.
 constexpr std::size_t kLongCurveSamples = 16;
 
@@ -369,6 +372,10 @@ class ElementFinder {
       return;
     }
     if (attempts_[m.i_]++ >= kMaxAttempts) return;
+    if (oj >= 0) {
+      const auto it = partner_failures_.find(std::size_t(oj));
+      if (it != partner_failures_.end() && it->second >= kMaxPartnerFailures) return;
+    }
     SampleSet hits;
     Affine t = m.transform_;
     SampleSet p = grow(m.i_, m.j_, t, hits);
@@ -380,12 +387,21 @@ class ElementFinder {
         (same_run || double(p.size()) <= options_.min_fraction_ * double(run.size())))
       return;
     if (oj >= 0) {  // the partner exists: p must map onto it
-      if (share_onto(p, t, std::size_t(oj)) < kCorrespondShare) return;
+      int& failures = partner_failures_[std::size_t(oj)];
+      if (share_onto(p, t, std::size_t(oj)) < kCorrespondShare) {
+        ++failures;
+        return;
+      }
       const Affine grown = t;  // the lengths are checked against the match's own scale
+      // add_curves only lengthens p: one already too long for its partner stays so.
+      if (length_of(p) * similarity_scale(grown) > (1 + kLengthTolerance) * length_of(sets_[std::size_t(oj)])) return;
       t = refined(p, on_runs_of(std::size_t(oj), hits), t);
       SampleSet none;
       add_curves(p, none, t, oj);
-      if (!lengths_agree(p, sets_[std::size_t(oj)], grown)) return;
+      if (!lengths_agree(p, sets_[std::size_t(oj)], grown)) {
+        ++failures;
+        return;
+      }
       links_.push_back({add_element(p), std::size_t(oj), t});
       return;
     }
@@ -590,6 +606,7 @@ class ElementFinder {
   std::set<std::tuple<long, long, bool>> checked_;
   std::set<long> self_checked_;
   std::vector<int> attempts_ = std::vector<int>(s_.size(), 0);
+  std::map<std::size_t, int> partner_failures_;  ///< per element: failed growths onto it
   std::vector<std::pair<SampleSet, Affine>> self_maps_;
   bgi::rtree<std::pair<BBox, std::uint32_t>, bgi::rstar<16>> run_tree_;
 };
