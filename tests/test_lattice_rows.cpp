@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <string>
 
 #include "support/scenes.h"
@@ -69,7 +70,12 @@ TEST_CASE("lattice rows: a grid of 6 x 5 dots is five rows of six, square or hex
       CHECK(r.elements_ == 30);
       CHECK(r.rows_ == 5);
       CHECK(r.arrangements_ == 5);
-      for (const Arrangement& a : d.arrangements_) CHECK(a.confidence_ == 1.0);
+      std::set<std::string> ids;
+      for (const Arrangement& a : d.arrangements_) {
+        CHECK(a.confidence_ == 1.0);
+        ids.insert(a.id_);
+      }
+      CHECK(ids == std::set<std::string>{"a1", "a2", "a3", "a4", "a5"});  // the fragments' ids are free again
       if (turn == 0.0 && !hexagonal) {  // the chains of §4.4 alone fragment the square grid
         DetectOptions chains;
         chains.arrangement_.lattice_rows_ = false;

@@ -143,7 +143,7 @@ void rate_arrangements(std::vector<Arrangement>& arrangements, const Elements& e
 /// chained along its shortest lattice vector (a successor within 5% of that vector of c + t, of
 /// the same class and frame) give one linear arrangement per row of at least min_elements_;
 /// they replace the arrangements made of the pattern's elements alone. New ids continue after
-/// the largest one. Rows are the verified lattice's, so their confidence is 1.
+/// the largest one still in use (an arrangement's, or one it merged). Rows are the verified lattice's, so their confidence is 1.
 void arrange_lattice_rows(const std::vector<Pattern>& patterns, const Elements& elements,
                           const ArrangementOptions& options, std::vector<Arrangement>& arrangements);
 

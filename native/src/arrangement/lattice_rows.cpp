@@ -67,9 +67,6 @@ std::vector<std::vector<std::size_t>> rows_along(Point t, const std::vector<std:
 
 void arrange_lattice_rows(const std::vector<Pattern>& patterns, const Elements& elements,
                           const ArrangementOptions& options, std::vector<Arrangement>& arrangements) {
-  int next_id = 0;
-  for (const Arrangement& a : arrangements)
-    if (a.id_.size() > 1 && a.id_[0] == 'a') next_id = std::max(next_id, std::atoi(a.id_.c_str() + 1));
   for (const Pattern& p : patterns) {
     if (p.kind_ != PatternKind::kWallpaper || p.vectors_.empty() || p.elements_.size() < 2) continue;
     // One motif repeated (dots, a grid of flags): its rows are what a designer drew. A tile of
@@ -106,6 +103,15 @@ void arrange_lattice_rows(const std::vector<Pattern>& patterns, const Elements& 
                                                            [&](std::size_t e) { return in_pattern.count(e) > 0; });
                                       }),
                        arrangements.end());
+    // New ids follow the largest one still in use (by an arrangement or as what it merged).
+    int next_id = 0;
+    auto note = [&](const std::string& id) {
+      if (id.size() > 1 && id[0] == 'a') next_id = std::max(next_id, std::atoi(id.c_str() + 1));
+    };
+    for (const Arrangement& a : arrangements) {
+      note(a.id_);
+      for (const std::string& m : a.merged_from_) note(m);
+    }
     for (const std::vector<std::size_t>& row : rows) {
       std::vector<arrangement_detail::Item> units;
       for (std::size_t e : row) units.push_back(arrangement_detail::element_item(elements, e));
