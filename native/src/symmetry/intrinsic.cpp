@@ -4,6 +4,7 @@
 /// degrees, gives no modes at all): the order is found by trying the rotations by 360/n about the
 /// figure's centroid, largest n first, then verified once.
 #include "symmetry_detector.h"
+#include "points_by_x.h"
 
 #include <algorithm>
 #include <cmath>
@@ -81,21 +82,14 @@ std::vector<Point> node_corners(const Scene& scene, const std::vector<std::size_
       if (std::abs(turn) > kNodeCornerTurn) out.push_back(after.initialPoint());
     }
   }
-  std::sort(out.begin(), out.end(), [](Point a, Point b) { return a[Geom::X] < b[Geom::X]; });
+  sort_by_x(out);
   return out;
 }
 
 /// Does `t` map every corner (sorted by x) within `tolerance` of a corner?
 bool corners_map(const Affine& t, const std::vector<Point>& corners, double tolerance) {
-  for (Point p : corners) {
-    const Point q = p * t;
-    auto it = std::lower_bound(corners.begin(), corners.end(), q[Geom::X] - tolerance,
-                               [](Point a, double x) { return a[Geom::X] < x; });
-    bool near = false;
-    for (; it != corners.end() && (*it)[Geom::X] <= q[Geom::X] + tolerance && !near; ++it)
-      near = Geom::L2(*it - q) <= tolerance;
-    if (!near) return false;
-  }
+  for (Point p : corners)
+    if (!point_near(corners, p * t, tolerance)) return false;
   return true;
 }
 

@@ -200,10 +200,7 @@ std::vector<Candidate> Detector::merge_rotations(std::vector<Candidate> in) cons
 }
 
 bool Detector::round_about(Point centre, double angle_deg, const std::vector<std::uint32_t>& whole_patch) const {
-  std::vector<std::uint32_t> patch;
-  const std::size_t stride = std::max<std::size_t>(1, whole_patch.size() / 256);
-  for (std::size_t k = 0; k < whole_patch.size(); k += stride) patch.push_back(whole_patch[k]);
-  return coverage(rotation_about(centre, angle_deg / kDeg), patch) >= kRoundCoverage;
+  return coverage(rotation_about(centre, angle_deg / kDeg), evenly(whole_patch, 256)) >= kRoundCoverage;
 }
 
 std::vector<Candidate> Detector::merge_translations(std::vector<Candidate> in) const {

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "patterns_detail.h"
+#include "points_by_x.h"
 
 namespace vecsym::patterns_detail {
 
@@ -233,7 +234,7 @@ double Verifier::agreement(const Iso& map, double tol, double& tested) const {
 }
 
 void Verifier::set_centres(std::vector<Point> centres, bool decisive) {
-  std::sort(centres.begin(), centres.end(), [](Point a, Point b) { return a.x() < b.x(); });
+  sort_by_x(centres);
   centres_ = std::move(centres);
   decisive_ = decisive && centres_.size() >= 3;
 }
@@ -244,11 +245,7 @@ double Verifier::centre_agreement(const Iso& map) const {
     const Point q = map.apply(c);
     if (!region_.inside(q)) continue;
     ++inside;
-    auto it = std::lower_bound(centres_.begin(), centres_.end(), q.x() - tol_,
-                               [](Point a, double x) { return a.x() < x; });
-    bool near = false;
-    for (; it != centres_.end() && it->x() <= q.x() + tol_ && !near; ++it) near = Geom::L2(*it - q) <= tol_;
-    hit += near;
+    hit += point_near(centres_, q, tol_);
   }
   return inside ? double(hit) / double(inside) : -1.0;
 }

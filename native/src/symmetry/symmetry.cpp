@@ -193,12 +193,13 @@ std::vector<Symmetry> Detector::run() {
       else through[std::size_t(on)].push_back(k);
     }
   }
+  auto most_seeds = [&](std::size_t x, std::size_t y) {
+    return per_type[modes[x].first][modes[x].second].seeds_.size() >
+           per_type[modes[y].first][modes[y].second].seeds_.size();
+  };
   std::vector<std::size_t> behind;  // modes whose residual's representative is verified first
   for (auto& [bucket, list] : residual) {
-    std::stable_sort(list.begin(), list.end(), [&](std::size_t x, std::size_t y) {
-      return per_type[modes[x].first][modes[x].second].seeds_.size() >
-             per_type[modes[y].first][modes[y].second].seeds_.size();
-    });
+    std::stable_sort(list.begin(), list.end(), most_seeds);
     later.push_back(list.front());
   }
   std::sort(later.begin(), later.end());
@@ -209,11 +210,7 @@ std::vector<Symmetry> Detector::run() {
   verify_all(behind);
   // Through each centre, the mirrors with the most seeds first, in batches of 1, 2, 4, … until
   // one verifies: it and the rotation imply the others.
-  for (std::vector<std::size_t>& list : through)
-    std::stable_sort(list.begin(), list.end(), [&](std::size_t x, std::size_t y) {
-      return per_type[modes[x].first][modes[x].second].seeds_.size() >
-             per_type[modes[y].first][modes[y].second].seeds_.size();
-    });
+  for (std::vector<std::size_t>& list : through) std::stable_sort(list.begin(), list.end(), most_seeds);
   std::vector<std::size_t> next(cyclic.size(), 0);
   std::vector<char> found(cyclic.size(), 0);
   for (std::size_t q = 0; q < intrinsic_centres; ++q) found[q] = mirrored[q];

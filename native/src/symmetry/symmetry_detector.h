@@ -201,6 +201,13 @@ class Detector {
   /// 256 of its samples, evenly spread) onto the art? Asked of half a rotation's step, it tells
   /// a round patch, which every turn maps, from one of order n.
   bool round_about(Point centre, double angle_deg, const std::vector<std::uint32_t>& whole_patch) const;
+  /// Every (size / about)-th entry of `v`: between about and 2·about of them, evenly spread.
+  static std::vector<std::uint32_t> evenly(const std::vector<std::uint32_t>& v, std::size_t about) {
+    std::vector<std::uint32_t> out;
+    const std::size_t stride = std::max<std::size_t>(1, v.size() / about);
+    for (std::size_t k = 0; k < v.size(); k += stride) out.push_back(v[k]);
+    return out;
+  }
   static constexpr double kRoundCoverage = 0.9;
 
   /// Angle tolerance of order n: the option, but at most a tenth of the step 360/n, so that

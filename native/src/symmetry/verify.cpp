@@ -218,9 +218,7 @@ std::vector<std::uint32_t> Detector::sorted(std::vector<std::uint32_t> v) {
 int Detector::cyclic_order(Point centre, double angle, const std::vector<std::uint32_t>& whole_patch) const {
   // Every power is tested on at most 256 of the patch's samples, evenly spread: a star of 97
   // spikes tests 96 powers and the orders near 97, each on the whole star otherwise.
-  std::vector<std::uint32_t> patch;
-  const std::size_t stride = std::max<std::size_t>(1, whole_patch.size() / 256);
-  for (std::size_t k = 0; k < whole_patch.size(); k += stride) patch.push_back(whole_patch[k]);
+  const std::vector<std::uint32_t> patch = evenly(whole_patch, 256);
   // The orders whose m·360/n lies within tolerance, nearest first: next to a high order the
   // fractions crowd (5° is 1·360/72, and 1·360/65 is within 36/65° of it), and the powers of a
   // wrong neighbour can still cover a figure close to round.
