@@ -40,6 +40,10 @@ struct AnalyticOptions {
   double size_gap_ = 1.5;
 };
 
+/// Is run `r` a closed curve of constant radius `tolerance` (share of the radius) about its
+/// centre whose length is 2πr, whatever it is drawn as? O(segments of the curve).
+bool is_circle(const Scene& scene, const Samples& samples, std::uint32_t r, double tolerance);
+
 /// Adds to `elements` the circles, strokes and their composites found among the curves that no
 /// element holds yet, and among the elements that are whole circles and strokes (identical
 /// Bézier circles may match through §4.3: such elements are replaced); `distance_tolerance` (user units) is d_ε, below which two centres are one.

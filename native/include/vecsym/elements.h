@@ -85,6 +85,12 @@ struct ElementOptions {
   /// rectangle's corners) are the outline's own symmetry, not repeated elements (default off:
   /// matches within one closed subpath make no elements).
   bool outline_pieces_ = false;
+  /// Closed curves that are circles within this share of their radius (analytic_shapes.h) join
+  /// no grown element: a berry beside a leaf, or inside its box, stays a dot of its own, which
+  /// add_analytic_elements() then classes. 0 lets circles grow into elements as any curve
+  /// (default 0.02, AnalyticOptions::shape_tolerance_; the pipeline sets 0 when analytic shapes
+  /// are off).
+  double circle_tolerance_ = 0.02;
 };
 
 /// The frame (angle, scale, mirrored) of a map from the prototype: mirrored when it reverses

@@ -334,6 +334,12 @@ void drop_analytic_elements(const std::vector<std::optional<Part>>& parts, Eleme
 
 }  // namespace
 
+bool is_circle(const Scene& scene, const Samples& samples, std::uint32_t r, double tolerance) {
+  if (!samples.runs_[r].closed_ || samples.runs_[r].size() == 0) return false;
+  const std::optional<Part> part = recognise(scene, samples, r, tolerance);
+  return part && part->kind_ == PartKind::kCircle;
+}
+
 void add_analytic_elements(const Scene& scene, const Samples& samples, const AnalyticOptions& options,
                            double distance_tolerance, double min_length, Elements& elements) {
   if (!options.enabled_ || samples.runs_.empty()) return;

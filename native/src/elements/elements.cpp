@@ -14,6 +14,7 @@
 #include "rtree.h"
 #include "sample_index.h"
 #include "transform_fit.h"
+#include "vecsym/analytic_shapes.h"
 #include "vecsym/elements.h"
 
 namespace vecsym {
@@ -70,6 +71,7 @@ class ElementFinder {
       Geom::Rect b(s_.point(run.begin_), s_.point(run.begin_));
       for (std::size_t k = run.begin_; k < run.end_; ++k) b.expandTo(s_.point(k));
       boxes.emplace_back(BBox(BPoint(b.left(), b.top()), BPoint(b.right(), b.bottom())), r);
+      circle_[r] = options.circle_tolerance_ > 0 && is_circle(scene, samples, r, options.circle_tolerance_);
     }
     run_tree_ = decltype(run_tree_)(boxes.begin(), boxes.end());
   }
@@ -82,7 +84,9 @@ class ElementFinder {
     });
     for (std::size_t k = 0; k < order.size(); ++k) {
       if (k % 64 == 0 && options_.deadline_.expired()) break;
-      consider(matches[order[k]]);
+      const Match& m = matches[order[k]];
+      if (circle_[s_.run_[m.i_]] || circle_[s_.run_[m.j_]]) continue;  // dots are classed analytically
+      consider(m);
     }
     return finish();
   }
@@ -201,7 +205,7 @@ class ElementFinder {
     for (std::uint32_t k : p) taken_runs.insert(s_.run_[k]);
     for (std::uint32_t k : q) taken_runs.insert(s_.run_[k]);
     for (std::uint32_t r : runs) {
-      if (taken_runs.count(r)) continue;
+      if (taken_runs.count(r) || circle_[r]) continue;
       const SampleRun& run = s_.runs_[r];
       bool contained = true;
       for (std::size_t k = run.begin_; k < run.end_ && contained; ++k) contained = inside.contains(s_.point(k));
@@ -601,6 +605,7 @@ class ElementFinder {
   SampleIndex index_;
   double tol_;
   std::vector<long> owner_;  ///< element of each sample, or -1
+  std::vector<bool> circle_ = std::vector<bool>(s_.runs_.size(), false);  ///< runs that grow into no element
   std::vector<SampleSet> sets_;
   std::vector<Link> links_;
   std::set<std::tuple<long, long, bool>> checked_;

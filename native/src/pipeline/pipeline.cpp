@@ -44,6 +44,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
   d.deadline_ = deadline;
   DetectOptions limited = options;  // the stages that check the deadline themselves
   limited.element_.deadline_ = deadline;
+  limited.element_.circle_tolerance_ = options.analytic_.enabled_ ? options.analytic_.shape_tolerance_ : 0.0;
   limited.symmetry_.deadline_ = deadline;
   limited.scan_.deadline_ = deadline;
   limited.sample_.deadline_ = deadline;
