@@ -109,6 +109,12 @@ struct ArrangementOptions {
 /// nearest partners by group_margin_ and repeat at one relative pose (offset and turn in the
 /// first member's frame) are appended to `elements` as group elements (Element::members_ lists
 /// the parts) of a new class, one class per repeated pose.
+/// Before the pairs, composites of three or more elements (past the paper): a lead class with one
+/// instance per composite, and slots, each a class at one relative pose to the lead (turn
+/// ignored for dots) beside at least 80% of the leads; leads with at least 80% of the slots
+/// filled become group elements of one class, the lead first in members_ (a sprig of three
+/// leaves and three berries repeated round a wreath). Leads are tried from the class with the
+/// fewest instances; neighbours lie within 1.5 lead diagonals.
 /// find_arrangements() then finds the arrangement of the groups before that of their parts.
 void add_groups(Elements& elements, const ArrangementOptions& options = {});
 

@@ -39,7 +39,8 @@ struct Element {
   Frame frame_;                       ///< relative to the class prototype
   Affine from_prototype_;             ///< maps the prototype onto this element
   bool whole_subpaths_ = true;        ///< true when every range covers whole subpaths
-  /// A group element (§4.5 future work, Fig. 13): the elements it is made of, in class order;
+  /// A group element (§4.5 future work, Fig. 13): the elements it is made of, the lead (whose
+  /// frame the group takes) first;
   /// empty for elements found on the curves directly.
   std::vector<std::size_t> members_;
   /// Recognised analytically as circles and straight strokes (analytic_shapes.h), not grown

@@ -17,6 +17,13 @@ constexpr double kOffsetTolerance = 0.1;
 constexpr double kTurnTolerance = 10.0 * kDegree;
 /// Members of one class whose scales differ by more than this ratio are two kinds.
 constexpr double kKindScaleGap = 1.1;
+/// Composites: share of a lead's instances that hold a slot, and of its slots that make one.
+constexpr double kSlotShare = 0.8;
+/// Composites: neighbours of a lead lie within this many of its diagonals, the nearest of them.
+constexpr double kReach = 1.5;
+constexpr std::size_t kMaxAround = 32;
+/// Composites: instances whose neighbours propose slots.
+constexpr std::size_t kProposers = 8;
 
 /// Where b sits relative to a: its centroid in a's frame (prototype units) and its turn.
 struct RelativePose {
@@ -59,27 +66,65 @@ Nearest nearest(const Elements& elements, std::size_t from, const std::vector<st
   return n;
 }
 
-/// The group element of a and b: their curves together (Fig. 13, "merging the underlying curves").
-Element group_element(const Elements& elements, std::size_t a, std::size_t b) {
-  const Element& ea = elements.elements_[a];
-  const Element& eb = elements.elements_[b];
+/// The group element of `members` (the lead first): their curves together (Fig. 13, "merging the
+/// underlying curves").
+Element group_element(const Elements& elements, const std::vector<std::size_t>& members) {
   Element g;
-  g.ranges_ = ea.ranges_;
-  g.ranges_.insert(g.ranges_.end(), eb.ranges_.begin(), eb.ranges_.end());
   std::map<std::size_t, std::set<int>> sources;
-  for (const Element* e : {&ea, &eb})
-    for (const SourceRef& s : e->sources_) sources[s.node_].insert(s.subpaths_.begin(), s.subpaths_.end());
+  g.bbox_ = elements.elements_[members.front()].bbox_;
+  g.signature_min_ = std::numeric_limits<double>::infinity();
+  g.signature_max_ = -std::numeric_limits<double>::infinity();
+  g.whole_subpaths_ = true;
+  Point weighted(0, 0);
+  for (std::size_t m : members) {
+    const Element& e = elements.elements_[m];
+    g.ranges_.insert(g.ranges_.end(), e.ranges_.begin(), e.ranges_.end());
+    for (const SourceRef& s : e.sources_) sources[s.node_].insert(s.subpaths_.begin(), s.subpaths_.end());
+    g.length_ += e.length_;
+    weighted += e.length_ * e.centroid_;
+    g.bbox_.unionWith(e.bbox_);
+    g.signature_min_ = std::min(g.signature_min_, e.signature_min_);
+    g.signature_max_ = std::max(g.signature_max_, e.signature_max_);
+    g.normal_sum_ += e.normal_sum_;
+    g.whole_subpaths_ = g.whole_subpaths_ && e.whole_subpaths_;
+  }
   for (const auto& [node, subs] : sources) g.sources_.push_back({node, {subs.begin(), subs.end()}});
-  g.length_ = ea.length_ + eb.length_;
-  g.centroid_ = (ea.length_ * ea.centroid_ + eb.length_ * eb.centroid_) / std::max(g.length_, 1e-300);
-  g.bbox_ = ea.bbox_;
-  g.bbox_.unionWith(eb.bbox_);
-  g.signature_min_ = std::min(ea.signature_min_, eb.signature_min_);
-  g.signature_max_ = std::max(ea.signature_max_, eb.signature_max_);
-  g.normal_sum_ = ea.normal_sum_ + eb.normal_sum_;
-  g.whole_subpaths_ = ea.whole_subpaths_ && eb.whole_subpaths_;
-  g.members_ = {a, b};
+  g.centroid_ = weighted / std::max(g.length_, 1e-300);
+  g.members_ = members;
   return g;
+}
+
+/// Appends one group class: each entry of `groups` (its lead first) becomes a group element
+/// whose frame is its lead's relative to the first group's lead.
+void append_group_class(Elements& elements, const std::vector<std::vector<std::size_t>>& groups,
+                        std::vector<bool>& grouped) {
+  ElementClass group_class;
+  const std::size_t class_index = elements.classes_.size();
+  const Affine lead_inverse = elements.elements_[groups.front().front()].from_prototype_.inverse();
+  group_class.prototype_ = elements.elements_.size();
+  for (const std::vector<std::size_t>& members : groups) {
+    Element g = group_element(elements, members);
+    g.from_prototype_ = lead_inverse * elements.elements_[members.front()].from_prototype_;  // through the leads
+    g.frame_ = frame_from_affine(g.from_prototype_);
+    g.class_ = class_index;
+    group_class.elements_.push_back(elements.elements_.size());
+    for (std::size_t m : members) grouped[m] = true;
+    elements.elements_.push_back(std::move(g));
+  }
+  elements.classes_.push_back(std::move(group_class));
+}
+
+/// Do two relative poses agree: handedness, turn (unless the partner turns freely, a dot) and
+/// offset within kOffsetTolerance of its length, or of `floor` for near ones?
+bool same_pose(const RelativePose& p, const RelativePose& q, double floor, bool turn) {
+  return p.mirrored_ == q.mirrored_ && (!turn || std::abs(wrap_angle(p.turn_ - q.turn_)) <= kTurnTolerance) &&
+         Geom::distance(p.offset_, q.offset_) <= kOffsetTolerance * std::max(Geom::L2(p.offset_), floor);
+}
+
+/// The prototype diagonal of a class in prototype units, times 0.2: the offset floor.
+double offset_floor(const Elements& elements, const ElementClass& cls) {
+  const Element& proto = elements.elements_[cls.prototype_];
+  return 0.2 * std::hypot(proto.bbox_.width(), proto.bbox_.height()) / std::max(proto.frame_.scale_, 1e-300);
 }
 
 /// The kinds of a class: its members split by handedness and, within one handedness, at every
@@ -105,12 +150,106 @@ std::vector<std::vector<std::size_t>> kinds_of(const Elements& elements, const E
   return out;
 }
 
+/// Composites of three or more elements (past Fig. 13's pairs): a sprig of three leaves and three
+/// berries repeated round a wreath. A lead class has one instance per composite; a slot is a
+/// class at one relative pose to the lead, found beside at least kSlotShare of its instances;
+/// a composite is a lead with at least kSlotShare of the slots filled. Leads are tried from the
+/// class with the fewest instances; classes of group elements and of dots (whose frames turn
+/// freely) lead none. Neighbours lie within kReach lead diagonals, the nearest kMaxAround; slots
+/// are proposed by the poses about the first kProposers instances. O(n · kMaxAround ·
+/// kProposers · kMaxAround) per lead class of n instances.
+void add_composites(Elements& elements, const ArrangementOptions& options, std::vector<bool>& grouped) {
+  const std::size_t min_groups = std::size_t(std::max(options.min_elements_, 3));
+  const std::size_t parts = elements.elements_.size();
+  std::vector<std::size_t> leads;
+  for (std::size_t c = 0; c < elements.classes_.size(); ++c) {
+    const Element& proto = elements.elements_[elements.classes_[c].prototype_];
+    if (proto.members_.empty() && !proto.free_rotation_ && elements.classes_[c].elements_.size() >= min_groups)
+      leads.push_back(c);
+  }
+  std::stable_sort(leads.begin(), leads.end(), [&](std::size_t x, std::size_t y) {
+    return elements.classes_[x].elements_.size() < elements.classes_[y].elements_.size();
+  });
+  for (std::size_t lead : leads) {
+    std::vector<std::size_t> ins;
+    for (std::size_t a : elements.classes_[lead].elements_)
+      if (!grouped[a]) ins.push_back(a);
+    if (ins.size() < min_groups) continue;
+    const double floor = offset_floor(elements, elements.classes_[lead]);
+    std::vector<std::vector<RelativePose>> around(ins.size());
+    for (std::size_t i = 0; i < ins.size(); ++i) {
+      const Element& a = elements.elements_[ins[i]];
+      const double reach = kReach * std::hypot(a.bbox_.width(), a.bbox_.height());
+      std::vector<std::pair<double, std::size_t>> near;
+      for (std::size_t b = 0; b < parts; ++b) {
+        const Element& eb = elements.elements_[b];
+        if (grouped[b] || !eb.members_.empty() || eb.class_ == lead) continue;
+        const double d = Geom::distance(a.centroid_, eb.centroid_);
+        if (d <= reach) near.push_back({d, b});
+      }
+      std::sort(near.begin(), near.end());
+      if (near.size() > kMaxAround) near.resize(kMaxAround);
+      for (const auto& [d, b] : near) around[i].push_back(relative_pose(elements, ins[i], b));
+    }
+    auto agree = [&](const RelativePose& p, const RelativePose& q) {
+      return elements.elements_[p.b_].class_ == elements.elements_[q.b_].class_ &&
+             same_pose(p, q, floor, !elements.elements_[q.b_].free_rotation_);
+    };
+    const std::size_t needed = std::size_t(std::ceil(kSlotShare * double(ins.size())));
+    std::vector<bool> taken(parts, false);
+    std::vector<std::vector<std::size_t>> filled(ins.size());  // per instance, its slots' elements
+    std::size_t slots = 0;
+    for (;;) {
+      // The proposed pose most instances share, first of the best.
+      const RelativePose* best = nullptr;
+      std::size_t best_support = 0;
+      for (std::size_t i = 0; i < std::min(ins.size(), kProposers); ++i)
+        for (const RelativePose& p : around[i]) {
+          if (taken[p.b_]) continue;
+          std::size_t support = 0;
+          for (std::size_t j = 0; j < ins.size(); ++j)
+            support += std::any_of(around[j].begin(), around[j].end(),
+                                   [&](const RelativePose& q) { return !taken[q.b_] && agree(p, q); });
+          if (support > best_support) {
+            best = &p;
+            best_support = support;
+          }
+        }
+      if (!best || best_support < needed) break;
+      const RelativePose slot = *best;
+      for (std::size_t j = 0; j < ins.size(); ++j) {
+        const RelativePose* fill = nullptr;
+        for (const RelativePose& q : around[j])
+          if (!taken[q.b_] && agree(slot, q) &&
+              (!fill || Geom::distance(q.offset_, slot.offset_) < Geom::distance(fill->offset_, slot.offset_)))
+            fill = &q;
+        if (!fill) continue;
+        taken[fill->b_] = true;
+        filled[j].push_back(fill->b_);
+      }
+      ++slots;
+    }
+    if (slots < 2) continue;  // a lead and one partner: a pair (below)
+    std::vector<std::vector<std::size_t>> groups;
+    for (std::size_t i = 0; i < ins.size(); ++i) {
+      if (double(filled[i].size()) < kSlotShare * double(slots)) continue;
+      std::vector<std::size_t> members = {ins[i]};
+      std::vector<std::size_t> rest = filled[i];
+      std::sort(rest.begin(), rest.end());
+      members.insert(members.end(), rest.begin(), rest.end());
+      groups.push_back(std::move(members));
+    }
+    if (groups.size() >= min_groups) append_group_class(elements, groups, grouped);
+  }
+}
+
 }  // namespace
 
 void add_groups(Elements& elements, const ArrangementOptions& options) {
   const std::size_t classes = elements.classes_.size();
   const std::size_t min_groups = std::size_t(std::max(options.min_elements_, 2));
   std::vector<bool> grouped(elements.elements_.size(), false);
+  add_composites(elements, options, grouped);
   // Sides of candidate groups: whole classes against each other, and inside one class its kinds
   // (two symbols in one class) against each other and themselves.
   struct Sides {
@@ -161,13 +300,8 @@ void add_groups(Elements& elements, const ArrangementOptions& options) {
         poses.push_back(relative_pose(elements, nb.index_, a));
       }
       if (poses.size() < min_groups) continue;
-      const Geom::Rect& box = elements.elements_[elements.classes_[ca].prototype_].bbox_;
-      const double floor = 0.2 * std::hypot(box.width(), box.height()) /
-                           std::max(elements.elements_[elements.classes_[ca].prototype_].frame_.scale_, 1e-300);
-      auto agree = [&](const RelativePose& p, const RelativePose& q) {
-        return p.mirrored_ == q.mirrored_ && std::abs(wrap_angle(p.turn_ - q.turn_)) <= kTurnTolerance &&
-               Geom::distance(p.offset_, q.offset_) <= kOffsetTolerance * std::max(Geom::L2(p.offset_), floor);
-      };
+      const double floor = offset_floor(elements, elements.classes_[ca]);
+      auto agree = [&](const RelativePose& p, const RelativePose& q) { return same_pose(p, q, floor, true); };
       // The pose most candidates share (first of the best, for determinism).
       std::size_t best = 0, best_count = 0;
       for (std::size_t k = 0; k < poses.size(); ++k) {
@@ -186,24 +320,9 @@ void add_groups(Elements& elements, const ArrangementOptions& options) {
         chosen.push_back(p);
       }
       if (chosen.size() < min_groups) continue;
-      ElementClass group_class;
-      const std::size_t class_index = elements.classes_.size();
-      Affine lead_inverse;
-      for (const RelativePose& p : chosen) {
-        Element g = group_element(elements, p.a_, p.b_);
-        const Affine& lead = elements.elements_[p.a_].from_prototype_;
-        if (group_class.elements_.empty()) {
-          group_class.prototype_ = elements.elements_.size();
-          lead_inverse = lead.inverse();
-        }
-        g.from_prototype_ = lead_inverse * lead;  // prototype group → this group, through the leads
-        g.frame_ = frame_from_affine(g.from_prototype_);
-        g.class_ = class_index;
-        group_class.elements_.push_back(elements.elements_.size());
-        grouped[p.a_] = grouped[p.b_] = true;
-        elements.elements_.push_back(std::move(g));
-      }
-      elements.classes_.push_back(std::move(group_class));
+      std::vector<std::vector<std::size_t>> groups;
+      for (const RelativePose& p : chosen) groups.push_back({p.a_, p.b_});
+      append_group_class(elements, groups, grouped);
     }
   }
 }
