@@ -91,6 +91,7 @@ void capabilities_off(DetectOptions& options) {
   options.arrangement_.offset_paths_ = false;
   options.arrangement_.glide_ = false;
   options.arrangement_.hierarchy_ = false;
+  options.arrangement_.rings_ = false;
 }
 
 std::vector<ComparisonRow> compare(const std::vector<SceneCategory>& categories, const OptionsTweak& off) {

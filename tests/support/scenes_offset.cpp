@@ -97,7 +97,8 @@ TruthElement group_truth(const Motif& a, const Affine& ta, const Motif& b, const
 const std::vector<SceneCategory>& offset_categories() {
   auto offset_on = [](DetectOptions& o) { o.arrangement_.offset_paths_ = true; };
   auto offset_off = [](DetectOptions& o) { o.arrangement_.offset_paths_ = false; };
-  auto glide_off = [](DetectOptions& o) { o.arrangement_.glide_ = false; };
+  // Without glides a ring of leaves alternating sides is still one class round a circle: rings off too.
+  auto glide_off = [](DetectOptions& o) { o.arrangement_.glide_ = o.arrangement_.rings_ = false; };
   auto hierarchy_off = [](DetectOptions& o) { o.arrangement_.hierarchy_ = false; };
   static const std::vector<SceneCategory> kCategories = {
       placed_category(

@@ -92,6 +92,9 @@ struct ArrangementOptions {
   /// Rows of a lattice (arrange_lattice_rows()): a wallpaper pattern's elements are arranged
   /// in its rows, not in the chains of §4.4, which fragment a grid (default on).
   bool lattice_rows_ = true;
+  /// Hand-placed rings (arrange_rings()): a class all round one circle is one closed
+  /// arrangement, whatever its steps and poses (default on).
+  bool rings_ = true;
   /// Arrangements whose evidence (rate_arrangements()) is below this are not reported (default
   /// 0.5; 0 reports every chain found).
   double min_confidence_ = 0.5;
@@ -150,6 +153,16 @@ void rate_arrangements(std::vector<Arrangement>& arrangements, const Elements& e
 /// the same class and frame) give one linear arrangement per row of at least min_elements_;
 /// they replace the arrangements made of the pattern's elements alone. New ids continue after
 /// the largest one still in use (an arrangement's, or one it merged). Rows are the verified lattice's, so their confidence is 1.
+/// Past §4.4–4.7: a class of at least six elements (group classes first) whose centroids all lie
+/// within 25% of the radius of their fitted circle, all round it (no angular gap wider than 2.5
+/// mean steps, none narrower than a quarter step) is one closed `circular` arrangement along
+/// that circle, in angular order: a wreath's sprigs placed by eye. It replaces the arrangements
+/// made of its elements (or their parts) alone; a class that an arrangement holds whole, with
+/// other elements, or through its groups is skipped.
+/// Spacing is the mean arc; confidence_ is 1 − half the gaps' coefficient of variation, at
+/// least 0.5. New ids follow the largest in use. O(classes · elements · arrangements).
+void arrange_rings(const Elements& elements, const ArrangementOptions& options, std::vector<Arrangement>& arrangements);
+
 void arrange_lattice_rows(const std::vector<Pattern>& patterns, const Elements& elements,
                           const ArrangementOptions& options, std::vector<Arrangement>& arrangements);
 

@@ -94,6 +94,10 @@ struct FittedPath {
 };
 FittedPath fit_path(const std::vector<Point>& points, bool closed, const ArrangementOptions& options);
 
+/// One more than the largest number of an id "aN" in use, by an arrangement or as one it merged:
+/// arrangements added late take the ids after it.
+int next_arrangement_id(const std::vector<Arrangement>& arrangements);
+
 /// An arrangement made from items in path order (§4.4–4.6): the fitted path and kind, the
 /// elements (both members of each phantom's pair, the one left of the path first), positions,
 /// and the spacing rule: `proportional` when distance ÷ size varies less along the chain than

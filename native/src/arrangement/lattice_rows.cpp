@@ -103,15 +103,7 @@ void arrange_lattice_rows(const std::vector<Pattern>& patterns, const Elements& 
                                                            [&](std::size_t e) { return in_pattern.count(e) > 0; });
                                       }),
                        arrangements.end());
-    // New ids follow the largest one still in use (by an arrangement or as what it merged).
-    int next_id = 0;
-    auto note = [&](const std::string& id) {
-      if (id.size() > 1 && id[0] == 'a') next_id = std::max(next_id, std::atoi(id.c_str() + 1));
-    };
-    for (const Arrangement& a : arrangements) {
-      note(a.id_);
-      for (const std::string& m : a.merged_from_) note(m);
-    }
+    int next_id = arrangement_detail::next_arrangement_id(arrangements) - 1;
     for (const std::vector<std::size_t>& row : rows) {
       std::vector<arrangement_detail::Item> units;
       for (std::size_t e : row) units.push_back(arrangement_detail::element_item(elements, e));
@@ -124,3 +116,19 @@ void arrange_lattice_rows(const std::vector<Pattern>& patterns, const Elements& 
 }
 
 }  // namespace vecsym
+
+namespace vecsym::arrangement_detail {
+
+int next_arrangement_id(const std::vector<Arrangement>& arrangements) {
+  int largest = 0;
+  auto note = [&](const std::string& id) {
+    if (id.size() > 1 && id[0] == 'a') largest = std::max(largest, std::atoi(id.c_str() + 1));
+  };
+  for (const Arrangement& a : arrangements) {
+    note(a.id_);
+    for (const std::string& m : a.merged_from_) note(m);
+  }
+  return largest + 1;
+}
+
+}  // namespace vecsym::arrangement_detail

@@ -137,6 +137,8 @@ void visit_all(Options& o, Visit&& v) {
                &o.arrangement_.hierarchy_});
   v(OptionInfo{"lattice-rows", "arrange the elements of a wallpaper pattern in its rows",
                &o.arrangement_.lattice_rows_});
+  v(OptionInfo{"rings", "arrange a class placed by eye all round one circle as one ring",
+               &o.arrangement_.rings_});
   v(OptionInfo{"group-margin", "a group's partner is nearer than this fraction of the next candidate",
                &o.arrangement_.group_margin_});
 }

@@ -121,6 +121,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
       rate_arrangements(d.arrangements_, d.elements_, d.samples_, limited.arrangement_);
       clock.lap("unwarp");
     }
+    if (options.arrangements_ && options.arrangement_.rings_) arrange_rings(d.elements_, limited.arrangement_, d.arrangements_);
     orient_free_frames(d.arrangements_, d.elements_);
   }
   if (symmetry_ms.valid()) {
