@@ -106,6 +106,11 @@ TEST_CASE("gaps: ends are bridged only along their tangents or across a lost cor
   CHECK(bridges_of("M 0 0 L 300 0 M 300 8 L 0 8 M 0 400 L 1 400") == 0);
   // An L whose corner was cut away (ends 5 short of the corner on both arms): bridged.
   CHECK(bridges_of("M 0 0 L 295 0 M 300 5 L 300 300 M 0 400 L 1 400") == 1);
+  // Ends that meet up to rounding (clones placed by transforms), the noise pointing the tiny gap
+  // off the tangents: one line, bridged.
+  CHECK(bridges_of("M 0 0 L 300 0 M 300.0000001 0.0000002 L 600 0 M 0 400 L 1 400") == 1);
+  // Meeting up to rounding but turned back along themselves: not one curve.
+  CHECK(bridges_of("M 0 0 L 300 0 M 300.0000001 0.0000002 L 0 0.0000002 M 0 400 L 1 400") == 0);
 }
 
 TEST_CASE("gaps: elements across gaps name every piece as their source", "[gaps]") {

@@ -45,7 +45,10 @@ double bridge_cost(const EndPoint& a, const EndPoint& b, double max_distance, do
   if (Geom::dot(a.out_, u) >= cos_angle && Geom::dot(b.out_, -u) >= cos_angle) return d;
   // A corner cut away: a.at_ + s·a.out_ = b.at_ + t·b.out_ with 0 ≤ s, t ≤ max_distance.
   const double det = Geom::cross(a.out_, b.out_);
-  if (std::abs(det) < 1e-6) return -1;
+  // Parallel tangents meet at no corner. Ends that touch up to the rounding of their coordinates
+  // (clones placed by transforms meet ~1e-7 apart) and continue each other are one curve
+  // whichever way the noise points the gap: the end of a star's spike and the start of the next.
+  if (std::abs(det) < 1e-6) return d <= 1e-6 * max_distance && Geom::dot(a.out_, b.out_) < 0 ? d : -1;
   const double s = Geom::cross(g, b.out_) / det;
   const double t = Geom::cross(g, a.out_) / det;
   if (s >= 0 && t >= 0 && s <= max_distance && t <= max_distance) return s + t;
@@ -354,6 +357,10 @@ Elements find_elements_across_gaps(const Scene& scene, const Samples& samples, c
   const int threads = effective_threads(options.threads_);
   if (bridges.empty()) return find_elements(scene, samples, matches, eo, threads);
   const JoinedScene joined = join_gaps(scene, samples, bridges);
+  // All of it joined into one closed outline (a star drawn as clones of its spikes, or as its
+  // edges): find_elements pairs no two pieces of one closed outline without outline_pieces_, so
+  // sampling and matching it again would find nothing.
+  if (!eo.outline_pieces_ && joined.scene_.curves_.size() == 1 && joined.scene_.curves_.front().closed_) return {};
   const EarlierSamples kept = recurring_curves(joined, scene, samples);
   const Samples js = sample(joined.scene_, options.sample_, threads, kept);
   const std::vector<Match> jm = match(js, options.match_, threads, shared_runs(kept, js, matches));

@@ -160,8 +160,8 @@ std::vector<Symmetry> Detector::run() {
   }
   later.clear();
   // About the centre of a group verified on all the art, a rotation θ is a symmetry of a part
-  // exactly where its residual θ − m·360/n (the nearest power taken off) is one of another part:
-  // modes with one residual are verified one for all (the one of most seeds first), and the
+  // exactly where its residual θ − m·360/n (the nearest power taken off) is one of another part,
+  // and its inverse where it is: modes with one residual, up to sign, are verified one for all (the one of most seeds first), and the
   // others only where it holds. A star of straight strokes drawn as clones gives dozens of
   // modes half a step between powers, where strokes slide along strokes; they fail as one.
   std::map<std::pair<std::size_t, long>, std::vector<std::size_t>> residual;  // (centre, bucket) -> modes
@@ -170,7 +170,7 @@ std::vector<Symmetry> Detector::run() {
       const auto& [centre, n] = cyclic[q];
       if (!whole[q] || !(Geom::L2(centre - p.center_) < 2 * eps_)) continue;
       const double step = 360.0 / n, r = p.angle_ - std::round(p.angle_ / step) * step;
-      return std::pair{q, long(std::lround(r / order_tolerance(n)))};
+      return std::pair{q, long(std::lround(std::abs(r) / order_tolerance(n)))};  // θ⁻¹ holds where θ does
     }
     return std::nullopt;
   };
