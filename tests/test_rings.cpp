@@ -62,6 +62,26 @@ TEST_CASE("sprigs placed by eye round a ring at a few turns are one closed ring"
   CHECK(a.confidence_ < 1.0);  // the steps are uneven
 }
 
+TEST_CASE("a turned, scaled and moved drawing gives the same ring, scaled (metamorphic)") {
+  const Elements elements = placed(17, Turns::kFew);
+  const Affine t = Geom::Translate(-500, -500) * Geom::Rotate(37.0 * kDegree) * Geom::Scale(2.0) * Geom::Translate(90, -40);
+  Elements moved = elements;
+  for (Element& e : moved.elements_) {
+    e.centroid_ = e.centroid_ * t;
+    e.bbox_ = e.bbox_ * t;
+    e.from_prototype_ = e.from_prototype_ * t;
+    e.frame_ = frame_from_affine(e.from_prototype_);
+  }
+  std::vector<Arrangement> before, after;
+  arrange_rings(elements, {}, before);
+  arrange_rings(moved, {}, after);
+  REQUIRE(before.size() == 1);
+  REQUIRE(after.size() == 1);
+  CHECK(after[0].elements_ == before[0].elements_);  // from the first member, by growing angle
+  CHECK(after[0].spacing_ == Approx(2.0 * before[0].spacing_));
+  CHECK(after[0].confidence_ == Approx(before[0].confidence_));
+}
+
 TEST_CASE("rays turned with the ring, within 8 degrees, are one ring") {
   std::vector<Arrangement> found;
   arrange_rings(placed(12, Turns::kWithRing), {}, found);
