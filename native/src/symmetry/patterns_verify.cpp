@@ -15,6 +15,9 @@ namespace vecsym::patterns_detail {
 namespace {
 /// Samples tested per candidate map, and reference samples voting for its translation part.
 constexpr std::size_t kMaxTested = 900;
+/// Every kRefineStride-th of the tested samples refines a map's translation part (Gauss-Newton on
+/// two unknowns: 300 samples fix it as well as 900, at a third of the loose look-ups).
+constexpr std::size_t kRefineStride = 3;
 constexpr std::size_t kRefs = 48;
 /// Translation parts proposed by the vote per linear part, each refined and tested.
 constexpr std::size_t kProposals = 32;
@@ -273,7 +276,8 @@ Iso Verifier::refine(Iso map) const {
     const Affine t = map.affine();
     // Point-to-curve Gauss-Newton on the translation: Σ w n nᵀ δ = Σ w n (n·r).
     double a00 = 0, a01 = 0, a11 = 0, b0 = 0, b1 = 0;
-    for (std::uint32_t i : subset_) {
+    for (std::size_t k = 0; k < subset_.size(); k += kRefineStride) {
+      const std::uint32_t i = subset_[k];
       const Point q = map.apply(s_.point(i));
       if (!region_.inside(q)) continue;
       std::uint32_t j;
