@@ -6,10 +6,10 @@
 
 #include <2geom/bezier-curve.h>
 #include <2geom/elliptical-arc.h>
-#include <Eigen/Dense>
 
 #include "vecsym/curve_length.h"
 #include "arrangement_detail.h"
+#include "circle_fit.h"
 
 namespace vecsym::arrangement_detail {
 namespace {
@@ -62,19 +62,9 @@ std::optional<FittedPath> fit_line(const std::vector<Point>& p, bool closed,
 std::optional<FittedPath> fit_circle(const std::vector<Point>& p, bool closed,
                                      const ArrangementOptions& options) {
   if (p.size() < (closed ? 3u : 4u)) return std::nullopt;
-  Eigen::MatrixXd a(p.size(), 3);
-  Eigen::VectorXd b(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    a(i, 0) = p[i].x();
-    a(i, 1) = p[i].y();
-    a(i, 2) = 1.0;
-    b(i) = -(p[i].x() * p[i].x() + p[i].y() * p[i].y());
-  }
-  const Eigen::Vector3d s = a.colPivHouseholderQr().solve(b);
-  const Point c(-s(0) / 2, -s(1) / 2);
-  const double r2 = c.x() * c.x() + c.y() * c.y() - s(2);
-  if (!(r2 > 0)) return std::nullopt;
-  const double r = std::sqrt(r2);
+  const auto fitted = vecsym::fit_circle(p);
+  if (!fitted) return std::nullopt;
+  const auto [c, r] = *fitted;
   std::vector<double> theta;  // unwrapped, in path order
   for (const Point& q : p) {
     if (std::abs(Geom::distance(q, c) - r) > options.circular_tolerance_ * r) return std::nullopt;

@@ -10,11 +10,10 @@
 #include <set>
 #include <string>
 
-#include <Eigen/Dense>
-
 #include <2geom/elliptical-arc.h>
 
 #include "arrangement_detail.h"
+#include "circle_fit.h"
 #include "vecsym/arrangement.h"
 
 namespace vecsym {
@@ -42,20 +41,6 @@ struct Circle {
   Point centre_;
   double radius_ = 0.0;
 };
-
-/// Algebraic (Kåsa) circle through the points, or radius 0.
-Circle fit(const std::vector<Point>& p) {
-  Eigen::MatrixXd a(p.size(), 3);
-  Eigen::VectorXd b(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    a.row(long(i)) << p[i].x(), p[i].y(), 1.0;
-    b(long(i)) = -(p[i].x() * p[i].x() + p[i].y() * p[i].y());
-  }
-  const Eigen::Vector3d s = a.colPivHouseholderQr().solve(b);
-  const Point c(-s(0) / 2, -s(1) / 2);
-  const double r2 = Geom::dot(c, c) - s(2);
-  return s.allFinite() && r2 > 0 ? Circle{c, std::sqrt(r2)} : Circle{};
-}
 
 /// Do the members' frames (by polar angle) keep a designed pose, turned with the ring or at a
 /// few angles? Dots, whose frames turn freely, always do.
@@ -96,8 +81,9 @@ bool designed_poses(const Elements& elements, const std::vector<std::pair<double
 std::vector<std::size_t> ring_of(const Elements& elements, const ElementClass& cls, Circle& circle) {
   std::vector<Point> centroids;
   for (std::size_t e : cls.elements_) centroids.push_back(elements.elements_[e].centroid_);
-  circle = fit(centroids);
-  if (!(circle.radius_ > 0)) return {};
+  const auto fitted = fit_circle(centroids);
+  if (!fitted) return {};
+  circle = {fitted->first, fitted->second};
   std::vector<std::pair<double, std::size_t>> by_angle;
   for (std::size_t e : cls.elements_) {
     const Point d = elements.elements_[e].centroid_ - circle.centre_;

@@ -14,9 +14,10 @@
 #include <optional>
 #include <set>
 
-#include <Eigen/Dense>
 
 #include <2geom/transforms.h>
+
+#include "circle_fit.h"
 
 namespace vecsym {
 namespace {
@@ -56,27 +57,6 @@ std::vector<Point> points_on(const Geom::Path& path, bool closed) {
   }
   if (!closed && n > 0) out.push_back(path[n - 1].finalPoint());
   return out;
-}
-
-/// Least-squares circle through the points (Kåsa's algebraic fit, about their mean): centre
-/// and radius, or nothing when they lie on a line.
-std::optional<std::pair<Point, double>> fit_circle(const std::vector<Point>& pts) {
-  Point mean(0, 0);
-  for (const Point& p : pts) mean += p;
-  mean /= double(pts.size());
-  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  for (const Point& p : pts) {
-    const Point q = p - mean;
-    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
-    a += row * row.transpose();
-    b -= row * Geom::dot(q, q);
-  }
-  const Eigen::Vector3d x = a.ldlt().solve(b);
-  const Point c(-0.5 * x[0], -0.5 * x[1]);
-  const double r2 = Geom::dot(c, c) - x[2];
-  if (!x.allFinite() || !(r2 > 0)) return std::nullopt;
-  return std::make_pair(c + mean, std::sqrt(r2));
 }
 
 /// The circle or stroke a free run is, if any.
