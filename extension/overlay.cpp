@@ -131,6 +131,7 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
   };
 
   // Arrangement paths, dashed, in the colour of their first element's class.
+  std::vector<Geom::Rect> captions;  // where captions are, so that the next clears them
   for (const auto& a : d.arrangements_) {
     std::size_t first_class = a.elements_.empty() || a.elements_[0] >= elements.size()
                                   ? 0 : elements[a.elements_[0]].class_;
@@ -172,9 +173,23 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
     Geom::OptRect extent = a.path_.boundsFast();
     for (std::size_t e : a.elements_)
       if (e < elements.size()) extent.unionWith(elements[e].bbox_);
-    if (extent)
-      text_at(Point(extent->midpoint()[0], extent->bottom() + 9 * w), 7, colour, "vecsym-" + a.id_ + "-caption",
-              a.id_ + " · " + arrangement_caption(a, d.elements_), "Caption of " + a.id_, a.id_, true);
+    if (extent) {
+      // Captions of neighbouring arrangements (a card's two columns) would overprint: each goes
+      // a line lower until it clears those placed before (width estimated at 0.6 em a glyph).
+      const std::string caption = a.id_ + " · " + arrangement_caption(a, d.elements_);
+      const double em = 7 * w, half = 0.3 * em * double(caption.size());
+      Point at(extent->midpoint()[0], extent->bottom() + 9 * w);
+      auto box_at = [&](Point q) { return Geom::Rect(q - Point(half, em), q + Point(half, 0.3 * em)); };
+      for (std::size_t tries = 0; tries < captions.size(); ++tries) {
+        const bool clear = std::none_of(captions.begin(), captions.end(), [&](const Geom::Rect& r) {
+          return r.intersects(box_at(at));
+        });
+        if (clear) break;
+        at += Point(0, 1.4 * em);
+      }
+      captions.push_back(box_at(at));
+      text_at(at, 7, colour, "vecsym-" + a.id_ + "-caption", caption, "Caption of " + a.id_, a.id_, true);
+    }
   }
 
   // One mark per element at its centroid, holding the element's record.

@@ -48,6 +48,11 @@ endforeach()
 # up to 60 s a file. Labelled `sweep` so that the sanitizer pass of tests/setup.sh can leave it out.
 set_tests_properties(e2e:sweep_sample PROPERTIES TIMEOUT 3600 PROCESSORS 2 LABELS "e2e;sweep")
 
+# Class recall and motif precision on real drawings with known structure (tests/data/real:
+# openclipart cards and decorations, an Inkscape example); drawings not installed are skipped.
+add_test(NAME eval:real_drawings COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/real_drawings.py $<TARGET_FILE:vecsym>)
+set_tests_properties(eval:real_drawings PROPERTIES TIMEOUT 900 LABELS evaluation)
+
 # The fuzz corpus (crashers found by the fuzzer included) replayed through the fuzz target, in
 # every build; no libFuzzer needed (tests/fuzz/replay_main.cpp).
 add_executable(fuzz_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_detect.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp)

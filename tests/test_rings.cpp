@@ -65,13 +65,7 @@ TEST_CASE("sprigs placed by eye round a ring at a few turns are one closed ring"
 TEST_CASE("a turned, scaled and moved drawing gives the same ring, scaled (metamorphic)") {
   const Elements elements = placed(17, Turns::kFew);
   const Affine t = Geom::Translate(-500, -500) * Geom::Rotate(37.0 * kDegree) * Geom::Scale(2.0) * Geom::Translate(90, -40);
-  Elements moved = elements;
-  for (Element& e : moved.elements_) {
-    e.centroid_ = e.centroid_ * t;
-    e.bbox_ = e.bbox_ * t;
-    e.from_prototype_ = e.from_prototype_ * t;
-    e.frame_ = frame_from_affine(e.from_prototype_);
-  }
+  const Elements moved = test::moved_by(elements, t);
   std::vector<Arrangement> before, after;
   arrange_rings(elements, {}, before);
   arrange_rings(moved, {}, after);

@@ -92,6 +92,8 @@ void capabilities_off(DetectOptions& options) {
   options.arrangement_.glide_ = false;
   options.arrangement_.hierarchy_ = false;
   options.arrangement_.rings_ = false;
+  options.arrangement_.hand_rows_ = false;
+  options.element_.stack_distance_ = 0.0;
 }
 
 std::vector<ComparisonRow> compare(const std::vector<SceneCategory>& categories, const OptionsTweak& off) {

@@ -137,6 +137,17 @@ Affine pose_affine(const Pose& p) {
          Geom::Rotate(p.angle_deg_ * kDegree) * Geom::Translate(p.centroid_);
 }
 
+Elements moved_by(const Elements& elements, const Affine& t) {
+  Elements moved = elements;
+  for (Element& e : moved.elements_) {
+    e.centroid_ = e.centroid_ * t;
+    e.bbox_ = e.bbox_ * t;
+    e.from_prototype_ = e.from_prototype_ * t;
+    e.frame_ = frame_from_affine(e.from_prototype_);
+  }
+  return moved;
+}
+
 std::vector<std::size_t> add_class(Elements& elements, const std::vector<Pose>& poses,
                                    double motif_length, bool symmetric) {
   ElementClass cls;

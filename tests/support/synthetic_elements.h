@@ -29,6 +29,10 @@ Affine pose_affine(const Pose& pose);
 std::vector<std::size_t> add_class(Elements& elements, const std::vector<Pose>& poses,
                                    double motif_length, bool symmetric = false);
 
+/// The elements, every one carried by `t` (centroid, box and frame): a drawing moved, turned
+/// and scaled, for metamorphic tests.
+Elements moved_by(const Elements& elements, const Affine& t);
+
 /// A point at a given arc length along a parametric curve, and the tangent direction there.
 struct CurvePoint {
   Point point_;

@@ -95,6 +95,9 @@ struct ArrangementOptions {
   /// Hand-placed rings (arrange_rings()): a class all round one circle is one closed
   /// arrangement, whatever its steps and poses (default on).
   bool rings_ = true;
+  /// Hand-placed rows (arrange_hand_rows()): three or more members of a class on one straight
+  /// line at steps within 20% of their mean are one row (default on).
+  bool hand_rows_ = true;
   /// Arrangements whose evidence (rate_arrangements()) is below this are not reported (default
   /// 0.5; 0 reports every chain found).
   double min_confidence_ = 0.5;
@@ -162,6 +165,18 @@ void rate_arrangements(std::vector<Arrangement>& arrangements, const Elements& e
 /// Spacing is the mean arc; confidence_ is 1 − half the gaps' coefficient of variation, at
 /// least 0.5. New ids follow the largest in use. O(classes · elements · arrangements).
 void arrange_rings(const Elements& elements, const ArrangementOptions& options, std::vector<Arrangement>& arrangements);
+
+/// Past §4.4–4.7: among the whole-shape elements of a class of at most 64 that no arrangement
+/// with other classes holds (nor a group), one size at a time, the longest set on one straight
+/// line (each within a tenth of the mean step of it), in one pose modulo a half turn, whose steps
+/// all lie within 20% of their mean and are no shorter than a member's box diagonal, is one
+/// `linear` arrangement along the line fitted to their centroids; then the next longest, while
+/// three or more are left: a card's columns of pips placed by eye. The rows must hold three
+/// quarters of those elements of one size, pass rate_arrangements(), and hold more elements than
+/// the class's own arrangements (of its elements alone), which they then replace. Spacing is the
+/// mean step. O(classes · n³) for n ≤ 64.
+void arrange_hand_rows(const Elements& elements, const Samples& samples, const ArrangementOptions& options,
+                       std::vector<Arrangement>& arrangements);
 
 void arrange_lattice_rows(const std::vector<Pattern>& patterns, const Elements& elements,
                           const ArrangementOptions& options, std::vector<Arrangement>& arrangements);

@@ -92,11 +92,24 @@ struct ElementOptions {
   /// (default 0.02, AnalyticOptions::shape_tolerance_; the pipeline sets 0 when analytic shapes
   /// are off).
   double circle_tolerance_ = 0.02;
+  /// Classes whose elements all lie stacked at one place, within this share of their size
+  /// (drop_stacked_copies()), are no motif and are dropped (default 0.05; 0 keeps them).
+  double stack_distance_ = 0.05;
 };
 
 /// The frame (angle, scale, mirrored) of a map from the prototype: mirrored when it reverses
 /// orientation; angle and scale of its linear part after the mirror about the x axis.
 Frame frame_from_affine(const Affine& from_prototype);
+
+/// Removes the elements marked in `drop`, and the classes left with fewer than two elements; the
+/// rest are renumbered. A class whose prototype goes is based on its first element left.
+void remove_elements(Elements& elements, std::vector<bool> drop);
+
+/// Drops the classes whose elements are all copies stacked at one place: anchors within
+/// `stack_distance` of the box diagonal, box diagonals within the same share (a card's
+/// background drawn four times, each a pixel off, for its shadow). Such copies repeat nowhere;
+/// a class at two places or more is kept whole. 0 keeps every class.
+void drop_stacked_copies(Elements& elements, double stack_distance);
 
 /// Elements of the scene from the verified matches (paper §4.4). The correspondences are
 /// refitted on up to `threads` threads; the result does not depend on it.

@@ -55,10 +55,14 @@ std::vector<Item> step_units(const Arrangement& a, const Elements& elements) {
   return units;
 }
 
+/// The median; of an even count, the mean of the middle two (two steps of 36 and 45 have the
+/// reference 40.5, not 45, which would put the 36 at the tolerance's edge).
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
-  return v[v.size() / 2];
+  const auto mid = v.begin() + long(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  if (v.size() % 2) return *mid;
+  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
 }
 
 double share(std::size_t good, std::size_t total) { return total == 0 ? 1.0 : double(good) / double(total); }

@@ -260,8 +260,7 @@ Affine map_between(const Composite& proto, const Composite& c) {
 
 /// Drops the elements that are whole runs `parts` recognises (circles that §4.3 matched after
 /// all, at times into one class with a look-alike), and the classes left with one element;
-/// their runs go back to `held` as free. A class whose prototype goes is based on its first
-/// element left. Indices are renumbered.
+/// their runs go back to `held` as free (remove_elements()).
 void drop_analytic_elements(const std::vector<std::optional<Part>>& parts, Elements& elements, std::vector<bool>& held) {
   std::vector<bool> drop(elements.elements_.size(), false);
   bool any = false;
@@ -282,34 +281,7 @@ void drop_analytic_elements(const std::vector<std::optional<Part>>& parts, Eleme
   for (std::size_t e = 0; e < elements.elements_.size(); ++e)
     if (drop[e])
       for (const SampleRange& r : elements.elements_[e].ranges_) held[r.run_] = false;
-  Elements kept;
-  std::vector<std::size_t> index(elements.elements_.size(), 0);
-  for (std::size_t e = 0; e < elements.elements_.size(); ++e)
-    if (!drop[e]) {
-      index[e] = kept.elements_.size();
-      kept.elements_.push_back(std::move(elements.elements_[e]));
-    }
-  for (ElementClass& cls : elements.classes_) {
-    std::vector<std::size_t> members;
-    for (std::size_t e : cls.elements_)
-      if (!drop[e]) members.push_back(index[e]);
-    if (members.empty()) continue;
-    if (drop[cls.prototype_]) {  // x_e = x_p · F_p⁻¹ · F_e in terms of the new prototype p
-      const Affine base = kept.elements_[members.front()].from_prototype_.inverse();
-      for (std::size_t e : members) {
-        kept.elements_[e].from_prototype_ = base * kept.elements_[e].from_prototype_;
-        kept.elements_[e].frame_ = frame_from_affine(kept.elements_[e].from_prototype_);
-      }
-      if (cls.symmetric_) cls.self_reflection_ = base.inverse() * cls.self_reflection_ * base;
-      cls.prototype_ = members.front();
-    } else {
-      cls.prototype_ = index[cls.prototype_];
-    }
-    cls.elements_ = std::move(members);
-    for (std::size_t e : cls.elements_) kept.elements_[e].class_ = kept.classes_.size();
-    kept.classes_.push_back(std::move(cls));
-  }
-  elements = std::move(kept);
+  remove_elements(elements, drop);
 }
 
 }  // namespace

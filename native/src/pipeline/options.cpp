@@ -139,6 +139,8 @@ void visit_all(Options& o, Visit&& v) {
                &o.arrangement_.lattice_rows_});
   v(OptionInfo{"rings", "arrange a class placed by eye all round one circle as one ring",
                &o.arrangement_.rings_});
+  v(OptionInfo{"hand-rows", "arrange three or more members of a class placed by eye on one straight line as one row",
+               &o.arrangement_.hand_rows_});
   v(OptionInfo{"group-margin", "a group's partner is nearer than this fraction of the next candidate",
                &o.arrangement_.group_margin_});
 }

@@ -102,6 +102,7 @@ Detection detect(const Document& document, const DetectOptions& options) {
   // Elements are found for symmetries too: what a symmetry maps onto itself is told in elements.
   if ((options.arrangements_ || options.symmetries_) && go_on("elements")) {
     d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, limited);
+    drop_stacked_copies(d.elements_, options.element_.stack_distance_);
     const double scene_size = d.samples_.scale_.scene_size_;
     if (!deadline.expired())  // circles and strokes, which the matches cannot tell apart
       add_analytic_elements(d.scene_, d.samples_, options.analytic_, options.element_.distance_tolerance_ * scene_size,
@@ -122,6 +123,8 @@ Detection detect(const Document& document, const DetectOptions& options) {
       clock.lap("unwarp");
     }
     if (options.arrangements_ && options.arrangement_.rings_) arrange_rings(d.elements_, limited.arrangement_, d.arrangements_);
+    if (options.arrangements_ && options.arrangement_.hand_rows_)
+      arrange_hand_rows(d.elements_, d.samples_, limited.arrangement_, d.arrangements_);
     orient_free_frames(d.arrangements_, d.elements_);
   }
   if (symmetry_ms.valid()) {
