@@ -23,12 +23,18 @@ for pair in detected:edit_before edited:edit_after stroke_detected:brush_before 
   $facts --hide-overlay "$tmp/${pair%%:*}.svg" "$tmp/hidden.svg"
   rsvg-convert -b white -w 800 -o "$here/${pair#*:}.png" "$tmp/hidden.svg"
 done
-# Real drawings (Debian's openclipart-svg): a playing card, whose hearts are the only repeats a
-# designer placed; its border, shadow copies and glyphs make no arrangement.
-card=/usr/share/openclipart/svg/recreation/games/cards/bordered/bordered_h_6.svg
-if [ -f "$card" ]; then
-  rsvg-convert -b white -w 400 -o "$here/card_before.png" "$card"
-  "$V" detect "$card" > "$tmp/card.svg"
-  rsvg-convert -b white -w 400 -o "$here/card_after.png" "$tmp/card.svg"
-fi
+# Real drawings (Debian's openclipart-svg): a playing card, whose columns of hearts are the
+# rows a designer placed (its border, shadow copies and glyphs make none), and a wreath, whose
+# sprigs of leaves and berries are one ring.
+clipart=/usr/share/openclipart/svg
+for pair in card:recreation/games/cards/bordered/bordered_h_6.svg wreath:decorations/wreath_of_evergreen_with_red_berries_01.svg; do
+  name=${pair%%:*} file=$clipart/${pair#*:}
+  [ -f "$file" ] || continue
+  "$V" detect "$file" > "$tmp/$name.svg"
+  # Cut to the drawing (the wreath's page is mostly blank), the same box before and after.
+  rsvg-convert -b white -w 800 -o "$tmp/after.png" "$tmp/$name.svg"
+  box=$(convert "$tmp/after.png" -trim -format '%wx%h%O' info:)
+  rsvg-convert -b white -w 800 "$file" | convert - -crop "$box" +repage -resize 400x -bordercolor white -border 8 "$here/${name}_before.png"
+  convert "$tmp/after.png" -crop "$box" +repage -resize 400x -bordercolor white -border 8 "$here/${name}_after.png"
+done
 rm -rf "$tmp"
