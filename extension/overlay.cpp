@@ -140,7 +140,9 @@ int draw_overlay(pugi::xml_node root, const Detection& d, TagContext& ctx,
     p.append_attribute("d").set_value(data.c_str());
     p.append_attribute("style").set_value(
         stroke_style(class_colour(first_class), w, format_number(4 * w) + "," + format_number(2 * w)).c_str());
-    label(p, "Path of arrangement " + a.id_);
+    // Named as the Objects dialog lists it where the elements cannot be wrapped in one group
+    // (a card's pips between other shapes): what it holds, and its spacing.
+    label(p, "Path of arrangement " + a.id_ + " · " + arrangement_caption(a, d.elements_));
     std::vector<std::string> ids, positions, pairs, merged;
     for (std::size_t e : a.elements_) ids.push_back(element_id(e));
     for (double s : a.positions_) positions.push_back(format_number(s));
