@@ -174,7 +174,7 @@ void arrange_rings(const Elements& elements, const ArrangementOptions& options, 
 /// three or more are left: a card's columns of pips placed by eye. The rows must hold three
 /// quarters of those elements of one size, pass rate_arrangements(), and hold more elements than
 /// the class's own arrangements (of its elements alone), which they then replace. Spacing is the
-/// mean step. O(classes · n³) for n ≤ 64.
+/// mean step. O(classes · n⁴) for n ≤ 64: n³ for each row found.
 void arrange_hand_rows(const Elements& elements, const Samples& samples, const ArrangementOptions& options,
                        std::vector<Arrangement>& arrangements);
 

@@ -25,7 +25,7 @@ constexpr double kStepTolerance = 0.2;
 /// The mean step is at least this share of the members' box diagonal: motifs set apart, not
 /// pieces that overlap.
 constexpr double kMinStep = 1.0;
-/// The rows hold at least this share of the class members no arrangement holds.
+/// The rows hold at least this share of the free members of one size (rows_of()).
 constexpr double kInRows = 0.75;
 /// Members' frame angles agree within this, modulo a half turn (degrees).
 constexpr double kPoseTolerance = 15.0;
