@@ -48,9 +48,8 @@ std::vector<std::size_t> longest_row(const Elements& elements, const std::vector
       const double d = Geom::distance(a, b);
       if (d <= 0) continue;
       const Point u = (b - a) / d;
-      // Members within the band about the line through a and b, for the nearest step of a
-      // row through them (d over the largest count that fits); the band is then checked against
-      // the row's own mean step.
+      // Members in one pose near the line through a and b (a first band of a tenth of their
+      // distance); the band is then checked against the row's own mean step.
       std::vector<std::pair<double, std::size_t>> on;  // (position along u, element)
       for (std::size_t e : free) {
         const Point q = at(e) - a;
