@@ -64,28 +64,35 @@ std::optional<Part> recognise(const Scene& scene, const Samples& s, std::uint32_
   const SampleRun& run = s.runs_[r];
   const Geom::Path& path = scene.curves_[run.curve_].path_;
   const std::vector<Point> pts = points_on(path, run.closed_);
-  // The curve's own length (curve_length.h): sample runs of elliptical arcs measure theirs
-  // through lib2geom's EllipticalArc::pointAndDerivatives, which leaves out the sweep's factor.
-  double length = 0.0;
-  const std::size_t segments = run.closed_ ? path.size_closed() : path.size_open();
-  for (std::size_t k = 0; k < segments; ++k) length += curve_length(path[k], 1e-6);
-  if (pts.size() < 2 || !(length > 0)) return std::nullopt;
+  if (pts.size() < 2) return std::nullopt;
+  // The curve's own length (curve_length.h), measured only once the points pass (it integrates
+  // every segment): sample runs of elliptical arcs measure theirs through lib2geom's
+  // EllipticalArc::pointAndDerivatives, which leaves out the sweep's factor.
+  auto length_of = [&] {
+    double length = 0.0;
+    const std::size_t segments = run.closed_ ? path.size_closed() : path.size_open();
+    for (std::size_t k = 0; k < segments; ++k) length += curve_length(path[k], 1e-6);
+    return length;
+  };
   if (run.closed_) {
     // Every point lies at r from the centre, and the curve goes round once: its length is 2πr.
     const auto fit = fit_circle(pts);
     if (!fit) return std::nullopt;
     const auto [c, radius] = *fit;
-    if (std::abs(length / (2 * kPi) - radius) > tolerance * radius) return std::nullopt;
     for (const Point& p : pts)
       if (std::abs(Geom::distance(p, c) - radius) > tolerance * radius) return std::nullopt;
+    const double length = length_of();
+    if (!(length > 0) || std::abs(length / (2 * kPi) - radius) > tolerance * radius) return std::nullopt;
     return Part{PartKind::kCircle, c, radius, 0.0, length, r};
   }
   const Point a = pts.front(), b = pts.back();
   const double chord = Geom::distance(a, b);
-  if (!(chord > 0) || length > (1 + tolerance) * chord) return std::nullopt;  // turns back
+  if (!(chord > 0)) return std::nullopt;
   const Point u = (b - a) / chord;
   for (const Point& p : pts)
     if (std::abs(Geom::cross(u, p - a)) > tolerance * chord) return std::nullopt;
+  const double length = length_of();
+  if (!(length > 0) || length > (1 + tolerance) * chord) return std::nullopt;  // turns back
   double angle = std::atan2(u.y(), u.x());
   if (angle < 0) angle += kPi;
   if (angle >= kPi) angle -= kPi;
