@@ -176,3 +176,37 @@ TEST_CASE("leaves scaled along a path keep their vein (paper §4.6)") {
     }
   }
 }
+
+TEST_CASE("pieces of one closed outline in one class leave its longest piece") {
+  Samples samples;
+  samples.runs_ = {SampleRun{0, 100, 0, true, 100.0}, SampleRun{100, 200, 1, true, 100.0},
+                   SampleRun{200, 300, 2, false, 100.0}};
+  Elements elements;
+  auto add = [&](std::size_t cls, std::size_t run, std::size_t begin, std::size_t end, double length) {
+    Element e;
+    e.ranges_ = {SampleRange{run, begin, end}};
+    e.whole_subpaths_ = end - begin == samples.runs_[run].size();
+    e.length_ = length;
+    e.centroid_ = Point(double(begin), 0.0);
+    e.class_ = cls;
+    elements.elements_.push_back(e);
+    if (elements.classes_.size() <= cls) elements.classes_.resize(cls + 1);
+    elements.classes_[cls].elements_.push_back(elements.elements_.size() - 1);
+  };
+  // A motif (the whole closed run 1) with three pieces of closed run 0 and two of open run 2.
+  add(0, 1, 100, 200, 10.0);
+  add(0, 0, 0, 20, 10.0);
+  add(0, 0, 30, 52, 11.0);  // the longest piece of run 0
+  add(0, 0, 60, 80, 10.0);
+  add(0, 2, 200, 220, 10.0);
+  add(0, 2, 230, 250, 10.0);
+  // Two pieces of run 0 and nothing else: the outline's own repeat.
+  add(1, 0, 0, 10, 5.0);
+  add(1, 0, 50, 60, 5.0);
+  drop_outline_pieces(elements, samples);
+  REQUIRE(elements.classes_.size() == 1);
+  std::vector<double> kept;
+  for (std::size_t e : elements.classes_[0].elements_) kept.push_back(elements.elements_[e].centroid_.x());
+  CHECK(kept == std::vector<double>{100.0, 30.0, 200.0, 230.0});
+  CHECK(elements.elements_.size() == 4);
+}

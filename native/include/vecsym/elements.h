@@ -111,6 +111,13 @@ void remove_elements(Elements& elements, std::vector<bool> drop);
 /// a class at two places or more is kept whole. 0 keeps every class.
 void drop_stacked_copies(Elements& elements, double stack_distance);
 
+/// Without ElementOptions::outline_pieces_, no two pieces of one closed outline are paired
+/// (§4.4), yet each may pair with a third curve, and so both join its class: the class then
+/// holds the outline's own repeats (the scallops of a wreath's band) beside the motif. Keeps in
+/// each class the longest piece of every closed run it holds pieces of, and removes the others,
+/// and the classes left with fewer than two elements.
+void drop_outline_pieces(Elements& elements, const Samples& samples);
+
 /// Elements of the scene from the verified matches (paper §4.4). The correspondences are
 /// refitted on up to `threads` threads; the result does not depend on it.
 Elements find_elements(const Scene& scene, const Samples& samples,

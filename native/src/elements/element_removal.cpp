@@ -1,7 +1,9 @@
 /// Elements that are no motif, and their removal: stacked copies of one shape (a card's
-/// background layers, a shape drawn twice for its shadow) repeat nowhere a designer placed them.
+/// background layers, a shape drawn twice for its shadow) repeat nowhere a designer placed them,
+/// and pieces of one closed outline in one class are the outline's own repeats.
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "vecsym/elements.h"
 
@@ -62,6 +64,36 @@ void drop_stacked_copies(Elements& elements, double stack_distance) {
     if (!stacked) continue;
     for (std::size_t e : members) drop[e] = true;
     any = true;
+  }
+  if (any) remove_elements(elements, std::move(drop));
+}
+
+void drop_outline_pieces(Elements& elements, const Samples& samples) {
+  std::vector<bool> drop(elements.elements_.size(), false);
+  bool any = false;
+  // The closed run an element is a piece of, or none.
+  auto piece_of = [&](const Element& el) -> long {
+    if (el.ranges_.size() != 1 || el.whole_subpaths_ || !el.members_.empty()) return -1;
+    const std::size_t r = el.ranges_.front().run_;
+    return samples.runs_[r].closed_ ? long(r) : -1;
+  };
+  for (const ElementClass& cls : elements.classes_) {
+    // The longest piece of each closed run stays (the first of equal ones): it stands for the
+    // outline in the class, as a whole curve would.
+    std::map<long, std::size_t> longest;
+    for (std::size_t e : cls.elements_) {
+      const long r = piece_of(elements.elements_[e]);
+      if (r < 0) continue;
+      auto [at, fresh] = longest.emplace(r, e);
+      if (!fresh && elements.elements_[e].length_ > elements.elements_[at->second].length_) at->second = e;
+    }
+    for (std::size_t e : cls.elements_) {
+      const long r = piece_of(elements.elements_[e]);
+      if (r >= 0 && longest.at(r) != e) {
+        drop[e] = true;
+        any = true;
+      }
+    }
   }
   if (any) remove_elements(elements, std::move(drop));
 }
