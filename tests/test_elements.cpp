@@ -177,7 +177,7 @@ TEST_CASE("leaves scaled along a path keep their vein (paper §4.6)") {
   }
 }
 
-TEST_CASE("pieces of one closed outline in one class leave its longest piece") {
+TEST_CASE("pieces of one closed outline in one class leave its longest piece, and no scaled look-alike") {
   Samples samples;
   samples.runs_ = {SampleRun{0, 100, 0, true, 100.0}, SampleRun{100, 200, 1, true, 100.0},
                    SampleRun{200, 300, 2, false, 100.0}};
@@ -203,10 +203,23 @@ TEST_CASE("pieces of one closed outline in one class leave its longest piece") {
   // Two pieces of run 0 and nothing else: the outline's own repeat.
   add(1, 0, 0, 10, 5.0);
   add(1, 0, 50, 60, 5.0);
-  drop_outline_pieces(elements, samples);
+  drop_outline_pieces(elements, samples, 0.05);
   REQUIRE(elements.classes_.size() == 1);
   std::vector<double> kept;
   for (std::size_t e : elements.classes_[0].elements_) kept.push_back(elements.elements_[e].centroid_.x());
   CHECK(kept == std::vector<double>{100.0, 30.0, 200.0, 230.0});
   CHECK(elements.elements_.size() == 4);
+
+  // A pair at two sizes: a piece of a closed outline and a whole curve is a scaled look-alike;
+  // two whole curves are a motif at two sizes.
+  add(1, 0, 0, 50, 50.0);
+  add(1, 2, 200, 300, 100.0);
+  elements.elements_.back().frame_.scale_ = 1.9;
+  add(2, 1, 100, 200, 50.0);
+  add(2, 2, 200, 300, 100.0);
+  elements.elements_.back().frame_.scale_ = 1.9;
+  drop_outline_pieces(elements, samples, 0.05);
+  REQUIRE(elements.classes_.size() == 2);
+  CHECK(elements.classes_[1].elements_.size() == 2);
+  CHECK(elements.elements_[elements.classes_[1].elements_[0]].ranges_.front().run_ == 1);
 }

@@ -115,8 +115,10 @@ void drop_stacked_copies(Elements& elements, double stack_distance);
 /// (§4.4), yet each may pair with a third curve, and so both join its class: the class then
 /// holds the outline's own repeats (the scallops of a wreath's band) beside the motif. Keeps in
 /// each class the longest piece of every closed run it holds pieces of, and removes the others,
-/// and the classes left with fewer than two elements.
-void drop_outline_pieces(Elements& elements, const Samples& samples);
+/// and the classes left with fewer than two elements. A class of two, one a piece of a closed
+/// outline and the other larger or smaller by more than `rigid_scale_tolerance`, is one scaled
+/// look-alike (half a heart and a stroke twice its size), and is removed too.
+void drop_outline_pieces(Elements& elements, const Samples& samples, double rigid_scale_tolerance);
 
 /// Elements of the scene from the verified matches (paper §4.4). The correspondences are
 /// refitted on up to `threads` threads; the result does not depend on it.

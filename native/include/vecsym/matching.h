@@ -48,8 +48,13 @@ struct MatchOptions {
   double translation_angle_deg_ = 1.0;
   /// Largest scale factor considered for scaling symmetries (default 8).
   double max_scale_ = 8.0;
-  /// Candidates examined per sample at most (default 64), nearest signature first.
-  int max_candidates_ = 64;
+  /// Candidates examined per sample at most (default 40), nearest signature first.
+  int max_candidates_ = 40;
+  /// Rigid candidates are the best max_candidates_ of the candidate_pool_ · max_candidates_
+  /// nearest by curvature, ranked by curvature and curvature slope together, each in units of
+  /// its tolerance (default 3; 1 ranks by curvature alone, §4.3). Where many shapes share a
+  /// curvature, the slope tells a copy's own point from others'.
+  int candidate_pool_ = 3;
   bool reflection_ = true, rotation_ = true, translation_ = true, scaling_ = true;
   /// Use corners (tangent discontinuities) as features for straight-line art.
   bool corners_ = true;

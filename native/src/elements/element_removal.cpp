@@ -68,7 +68,7 @@ void drop_stacked_copies(Elements& elements, double stack_distance) {
   if (any) remove_elements(elements, std::move(drop));
 }
 
-void drop_outline_pieces(Elements& elements, const Samples& samples) {
+void drop_outline_pieces(Elements& elements, const Samples& samples, double rigid_scale_tolerance) {
   std::vector<bool> drop(elements.elements_.size(), false);
   bool any = false;
   // The closed run an element is a piece of, or none.
@@ -78,6 +78,19 @@ void drop_outline_pieces(Elements& elements, const Samples& samples) {
     return samples.runs_[r].closed_ ? long(r) : -1;
   };
   for (const ElementClass& cls : elements.classes_) {
+    // A pair, one a piece of a closed outline, the other at another size: one scaled look-alike
+    // (half a heart and a stroke twice its size), no motif repeated at two sizes, which is
+    // whole on both sides.
+    if (cls.elements_.size() == 2) {
+      const Element& a = elements.elements_[cls.elements_[0]];
+      const Element& b = elements.elements_[cls.elements_[1]];
+      const bool scaled = std::abs(std::log(b.frame_.scale_ / a.frame_.scale_)) > std::log1p(rigid_scale_tolerance);
+      if (scaled && (piece_of(a) >= 0 || piece_of(b) >= 0)) {
+        drop[cls.elements_[0]] = drop[cls.elements_[1]] = true;
+        any = true;
+        continue;
+      }
+    }
     // The longest piece of each closed run stays (the first of equal ones): it stands for the
     // outline in the class, as a whole curve would.
     std::map<long, std::size_t> longest;

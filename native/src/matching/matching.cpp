@@ -54,6 +54,7 @@ class Matcher {
     eps_ = o_.distance_tolerance_ * size_;
     half_ = std::clamp(o_.neighbourhood_ / 2, 1, 31);
     candidates_ = std::max(1, o_.max_candidates_);
+    pool_ = std::size_t(candidates_) * std::size_t(std::max(1, o_.candidate_pool_));
   }
 
   /// Classification, corner edges and the signature indices: what match_source() reads.
@@ -174,6 +175,7 @@ class Matcher {
       return;
     }
     candidates_ = std::max(1, int(double(candidates_) * double(o_.max_matches_) / predicted));
+    pool_ = std::size_t(candidates_) * std::size_t(std::max(1, o_.candidate_pool_));
     for (std::size_t c : pilot) std::vector<Match>().swap(found[c]);
     earlier_ = nullptr;
     if (o_.degraded_) o_.degraded_->candidates_ = candidates_;
@@ -185,6 +187,7 @@ class Matcher {
   double eps_;
   int half_;
   int candidates_ = 1;  ///< max_candidates_, or fewer under a match budget (plan_budget)
+  std::size_t pool_ = 1;  ///< rigid candidates ranked (candidate_pool_ · candidates_)
   std::vector<char> usable_, corner_;
   std::vector<Point> feature_;        ///< unit direction: curvature vector, or corner bisector
   std::vector<double> feature_angle_; ///< its angle, radians (atan2 once per sample, not per pair)
@@ -306,16 +309,35 @@ class Matcher {
     const double k = std::abs(s_.curvature_[i]) * size_;
     // Dimensionless: relative to the curvature itself, plus a floor of ε_s/scene_size.
     const double tol = eps_s * k + eps_s;
+    // q_j is the larger copy: |κ_j| = |κ_i| / s; the slope signature is similarity invariant.
+    const double sigma = slope_signature(i);
+    const double stol = 2 * eps_s * sigma + eps_s;
     if (o_.reflection_ || o_.rotation_ || o_.translation_)
-      lists[kByCurvature] = candidates(by_curvature_, k, k - tol, k + tol);
-    if (o_.scaling_) {
-      // q_j is the larger copy: |κ_j| = |κ_i| / s; the slope signature is similarity invariant.
-      const double ki = std::abs(s_.curvature_[i]);
-      const double sigma = std::abs(s_.curvature_slope_[i]) / (ki * ki);
-      const double stol = 2 * eps_s * sigma + eps_s;
-      lists[kBySlope] = candidates(by_slope_, sigma, sigma - stol, sigma + stol);
-    }
+      lists[kByCurvature] = ranked(nearest_keys(by_curvature_, k, k - tol, k + tol, pool_), k, tol, sigma, stol);
+    if (o_.scaling_) lists[kBySlope] = candidates(by_slope_, sigma, sigma - stol, sigma + stol);
     return lists;
+  }
+
+  /// |dκ/ds|/κ² of sample i (similarity invariant).
+  double slope_signature(std::uint32_t i) const {
+    const double k = s_.curvature_[i];
+    return std::abs(s_.curvature_slope_[i]) / (k * k);
+  }
+
+  /// The best candidates_ of `pool`, by |Δκ|·size / tol + |Δσ| / stol (ties: pool order, which
+  /// is nearest curvature first).
+  std::vector<std::uint32_t> ranked(std::vector<std::uint32_t> pool, double k, double tol, double sigma,
+                                    double stol) const {
+    const auto keep = static_cast<std::size_t>(candidates_);
+    if (pool.size() <= keep) return pool;
+    std::vector<std::pair<double, std::uint32_t>> scored;
+    scored.reserve(pool.size());
+    for (std::uint32_t j : pool)
+      scored.push_back({std::abs(std::abs(s_.curvature_[j]) * size_ - k) / tol + std::abs(slope_signature(j) - sigma) / stol, j});
+    std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    pool.resize(keep);
+    for (std::size_t n = 0; n < keep; ++n) pool[n] = scored[n].second;
+    return pool;
   }
 
   /// What the earlier pass (reuse()) knows of source i: its twin there, and the twin's candidate

@@ -60,6 +60,8 @@ void visit_all(Options& o, Visit&& v) {
   v(OptionInfo{"translation-angle", "largest normal rotation in degrees still read as a translation",
                &o.match_.translation_angle_deg_});
   v(OptionInfo{"max-candidates", "signature candidates examined per sample", &o.match_.max_candidates_});
+  v(OptionInfo{"candidate-pool", "nearest curvatures ranked by curvature and slope, in max-candidates",
+               &o.match_.candidate_pool_});
   // Symmetry clustering and verification.
   v(OptionInfo{"bandwidth-position", "mean-shift bandwidth for positions, fraction of scene size",
                &o.symmetry_.bandwidth_position_});

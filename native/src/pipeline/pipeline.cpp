@@ -103,7 +103,8 @@ Detection detect(const Document& document, const DetectOptions& options) {
   if ((options.arrangements_ || options.symmetries_) && go_on("elements")) {
     d.elements_ = find_elements_across_gaps(d.scene_, d.samples_, d.matches_, limited);
     drop_stacked_copies(d.elements_, options.element_.stack_distance_);
-    if (!options.element_.outline_pieces_) drop_outline_pieces(d.elements_, d.samples_);
+    if (!options.element_.outline_pieces_)
+      drop_outline_pieces(d.elements_, d.samples_, options.match_.rigid_scale_tolerance_);
     const double scene_size = d.samples_.scale_.scene_size_;
     if (!deadline.expired())  // circles and strokes, which the matches cannot tell apart
       add_analytic_elements(d.scene_, d.samples_, options.analytic_, options.element_.distance_tolerance_ * scene_size,
