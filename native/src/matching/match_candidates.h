@@ -1,10 +1,13 @@
 #pragma once
-/// The signature indices of matching (matching.cpp, paper §4.3): sorted keys, and the nearest
-/// keys of a range, nearest first.
+/// The signature indices of matching (matching.cpp, paper §4.3): sorted keys, the nearest keys
+/// of a range, nearest first, and the best of them by curvature and slope together.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
+
+#include "vecsym/sampling.h"
 
 namespace vecsym {
 
@@ -50,6 +53,35 @@ inline std::vector<std::uint32_t> nearest_keys(const std::vector<Keyed>& index, 
       out.push_back((left++)->index_);
   }
   return out;
+}
+
+/// |dκ/ds|/κ² of sample i: the slope signature, invariant under similarity.
+inline double slope_signature(const Samples& s, std::uint32_t i) {
+  const double k = s.curvature_[i];
+  return std::abs(s.curvature_slope_[i]) / (k * k);
+}
+
+/// A source's signature and tolerances: |κ|·scene size and the slope signature σ.
+struct Signature {
+  double curvature_, curvature_tolerance_, slope_, slope_tolerance_;
+};
+
+/// The best `keep` of `pool` by |Δκ|·size / tol + |Δσ| / stol (ties: pool order, nearest
+/// curvature first): where many shapes share a curvature, the slope tells a copy's own point
+/// from others'.
+inline std::vector<std::uint32_t> best_by_slope(const Samples& s, double size, std::vector<std::uint32_t> pool,
+                                                const Signature& at, std::size_t keep) {
+  if (pool.size() <= keep) return pool;
+  std::vector<std::pair<double, std::uint32_t>> scored;
+  scored.reserve(pool.size());
+  for (std::uint32_t j : pool)
+    scored.push_back({std::abs(std::abs(s.curvature_[j]) * size - at.curvature_) / at.curvature_tolerance_ +
+                          std::abs(slope_signature(s, j) - at.slope_) / at.slope_tolerance_,
+                      j});
+  std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  pool.resize(keep);
+  for (std::size_t n = 0; n < keep; ++n) pool[n] = scored[n].second;
+  return pool;
 }
 
 }  // namespace vecsym

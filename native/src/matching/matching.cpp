@@ -310,34 +310,13 @@ class Matcher {
     // Dimensionless: relative to the curvature itself, plus a floor of ε_s/scene_size.
     const double tol = eps_s * k + eps_s;
     // q_j is the larger copy: |κ_j| = |κ_i| / s; the slope signature is similarity invariant.
-    const double sigma = slope_signature(i);
+    const double sigma = slope_signature(s_, i);
     const double stol = 2 * eps_s * sigma + eps_s;
     if (o_.reflection_ || o_.rotation_ || o_.translation_)
-      lists[kByCurvature] = ranked(nearest_keys(by_curvature_, k, k - tol, k + tol, pool_), k, tol, sigma, stol);
+      lists[kByCurvature] = best_by_slope(s_, size_, nearest_keys(by_curvature_, k, k - tol, k + tol, pool_),
+                                          Signature{k, tol, sigma, stol}, std::size_t(candidates_));
     if (o_.scaling_) lists[kBySlope] = candidates(by_slope_, sigma, sigma - stol, sigma + stol);
     return lists;
-  }
-
-  /// |dκ/ds|/κ² of sample i (similarity invariant).
-  double slope_signature(std::uint32_t i) const {
-    const double k = s_.curvature_[i];
-    return std::abs(s_.curvature_slope_[i]) / (k * k);
-  }
-
-  /// The best candidates_ of `pool`, by |Δκ|·size / tol + |Δσ| / stol (ties: pool order, which
-  /// is nearest curvature first).
-  std::vector<std::uint32_t> ranked(std::vector<std::uint32_t> pool, double k, double tol, double sigma,
-                                    double stol) const {
-    const auto keep = static_cast<std::size_t>(candidates_);
-    if (pool.size() <= keep) return pool;
-    std::vector<std::pair<double, std::uint32_t>> scored;
-    scored.reserve(pool.size());
-    for (std::uint32_t j : pool)
-      scored.push_back({std::abs(std::abs(s_.curvature_[j]) * size_ - k) / tol + std::abs(slope_signature(j) - sigma) / stol, j});
-    std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    pool.resize(keep);
-    for (std::size_t n = 0; n < keep; ++n) pool[n] = scored[n].second;
-    return pool;
   }
 
   /// What the earlier pass (reuse()) knows of source i: its twin there, and the twin's candidate
