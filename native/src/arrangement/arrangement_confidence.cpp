@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <numeric>
 
 #include "arrangement_detail.h"
+#include "rtree.h"
 #include "vecsym/curve_length.h"
 
 namespace vecsym {
@@ -314,8 +316,19 @@ double smooth_share(const Arrangement& a, const std::vector<Item>& units, const 
   return 1.0 - share(rough, tested);
 }
 
+/// Element centroids, for the crowding test (an element near a unit): a scan of every element
+/// per unit was most of rating the arrangements of a large drawing.
+using CentroidTree = bgi::rtree<std::pair<BPoint, std::size_t>, bgi::quadratic<16>>;
+
+CentroidTree centroid_tree(const Elements& elements) {
+  std::vector<std::pair<BPoint, std::size_t>> entries;
+  for (std::size_t e = 0; e < elements.elements_.size(); ++e)
+    entries.push_back({BPoint(elements.elements_[e].centroid_.x(), elements.elements_[e].centroid_.y()), e});
+  return CentroidTree(entries.begin(), entries.end());
+}
+
 double confidence(const Arrangement& a, const Elements& elements, const SegmentGrid& grid,
-                  const std::vector<char>& owned) {
+                  const std::vector<char>& owned, const CentroidTree& centroids) {
   const std::vector<Item> units = step_units(a, elements);
   const std::size_t n = units.size();
   if (n < 2) return 0.0;
@@ -357,10 +370,18 @@ double confidence(const Arrangement& a, const Elements& elements, const SegmentG
     double step = std::numeric_limits<double>::infinity();
     if (a.closed_ || k + 1 < n) step = std::min(step, Geom::distance(units[k].centroid_, units[next(k)].centroid_));
     if (a.closed_ || k > 0) step = std::min(step, Geom::distance(units[k].centroid_, units[(k + n - 1) % n].centroid_));
+    const Point c = units[k].centroid_;
+    const double reach = kCrowding * step;
+    std::vector<std::pair<BPoint, std::size_t>> near;
+    if (std::isfinite(reach))
+      centroids.query(bgi::intersects(BBox(BPoint(c.x() - reach, c.y() - reach), BPoint(c.x() + reach, c.y() + reach))),
+                      std::back_inserter(near));
+    else
+      near.assign(centroids.begin(), centroids.end());
     bool crowded = false;
-    for (std::size_t e = 0; e < elements.elements_.size() && !crowded; ++e)
-      crowded = !inside[e] && in_class[elements.elements_[e].class_] &&
-                Geom::distance(elements.elements_[e].centroid_, units[k].centroid_) < kCrowding * step;
+    for (const auto& [at, e] : near)
+      crowded = crowded || (!inside[e] && in_class[elements.elements_[e].class_] &&
+                            Geom::distance(elements.elements_[e].centroid_, c) < reach);
     if (!crowded) ++uncrowded;
   }
   const double evidence = 1.0 - std::pow(0.5, double(steps));
@@ -374,7 +395,8 @@ void rate_arrangements(std::vector<Arrangement>& arrangements, const Elements& e
   if (arrangements.empty()) return;
   const SegmentGrid grid(samples);
   const std::vector<char> owned = arranged_samples(arrangements, elements, samples);
-  for (Arrangement& a : arrangements) a.confidence_ = confidence(a, elements, grid, owned);
+  const CentroidTree centroids = centroid_tree(elements);
+  for (Arrangement& a : arrangements) a.confidence_ = confidence(a, elements, grid, owned, centroids);
   arrangements.erase(std::remove_if(arrangements.begin(), arrangements.end(),
                                     [&](const Arrangement& a) { return a.confidence_ < options.min_confidence_; }),
                      arrangements.end());

@@ -2,11 +2,13 @@
 // that repeat at one relative pose become group elements of their own class.
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
 
 #include "arrangement_limits.h"
+#include "rtree.h"
 
 namespace vecsym {
 namespace {
@@ -50,21 +52,51 @@ struct Nearest {
   std::size_t index_ = 0;
   double first_ = std::numeric_limits<double>::infinity(), second_ = std::numeric_limits<double>::infinity();
 };
-Nearest nearest(const Elements& elements, std::size_t from, const std::vector<std::size_t>& to) {
-  Nearest n;
-  for (std::size_t e : to) {
-    if (e == from) continue;
-    const double d = Geom::distance(elements.elements_[from].centroid_, elements.elements_[e].centroid_);
-    if (d < n.first_) {
-      n.second_ = n.first_;
-      n.first_ = d;
-      n.index_ = e;
-    } else if (d < n.second_) {
-      n.second_ = d;
+
+/// The centroids of a list of elements in an rtree, for nearest() in log time: the mutual
+/// nearest partners of every pair of classes were a scan of one class per element.
+class NearestIndex {
+ public:
+  NearestIndex(const Elements& elements, const std::vector<std::size_t>& to) : elements_(elements) {
+    std::vector<Entry> entries;
+    for (std::size_t k = 0; k < to.size(); ++k) {
+      const Point c = elements.elements_[to[k]].centroid_;
+      entries.push_back({BPoint(c.x(), c.y()), k});
     }
+    tree_ = Tree(entries.begin(), entries.end());
+    to_ = &to;
   }
-  return n;
-}
+
+  /// As a scan of `to` in order (a nearer one replaces the nearest, strictly): the three nearest
+  /// (`from` may be one of them) taken in that order.
+  Nearest nearest(std::size_t from) const {
+    const Point p = elements_.elements_[from].centroid_;
+    std::vector<Entry> near;
+    tree_.query(bgi::nearest(BPoint(p.x(), p.y()), 3), std::back_inserter(near));
+    std::sort(near.begin(), near.end(), [](const Entry& a, const Entry& b) { return a.second < b.second; });
+    Nearest n;
+    for (const Entry& entry : near) {
+      const std::size_t e = (*to_)[entry.second];
+      if (e == from) continue;
+      const double d = Geom::distance(p, elements_.elements_[e].centroid_);
+      if (d < n.first_) {
+        n.second_ = n.first_;
+        n.first_ = d;
+        n.index_ = e;
+      } else if (d < n.second_) {
+        n.second_ = d;
+      }
+    }
+    return n;
+  }
+
+ private:
+  using Entry = std::pair<BPoint, std::size_t>;  // centroid, position in to_
+  using Tree = bgi::rtree<Entry, bgi::quadratic<16>>;
+  const Elements& elements_;
+  const std::vector<std::size_t>* to_ = nullptr;
+  Tree tree_;
+};
 
 /// The group element of `members` (the lead first): their curves together (Fig. 13, "merging the
 /// underlying curves").
@@ -279,11 +311,12 @@ void add_groups(Elements& elements, const ArrangementOptions& options) {
       // side (two symbols the element stage could not tell apart, or two copies of one at a
       // fixed pose) both readings are candidates; mirror pairs are §4.5's, not groups.
       std::vector<RelativePose> poses;
+      const NearestIndex near_a(elements, am), near_b(elements, bm);
       for (std::size_t a : am) {
         if (grouped[a]) continue;
-        const Nearest nb = nearest(elements, a, bm);
+        const Nearest nb = near_b.nearest(a);
         if (grouped[nb.index_] || !(nb.first_ < options.group_margin_ * nb.second_)) continue;
-        const Nearest na = nearest(elements, nb.index_, am);
+        const Nearest na = near_a.nearest(nb.index_);
         if (na.index_ != a || !(na.first_ < options.group_margin_ * na.second_)) continue;
         if (pair.same_class_) {
           const Affine t = elements.elements_[a].from_prototype_.inverse() * elements.elements_[nb.index_].from_prototype_;
