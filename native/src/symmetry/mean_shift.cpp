@@ -34,10 +34,33 @@ struct CellHash {
   }
 };
 
+/// A cell without its first coordinate: the column of cells along dimension 0 it lies in.
+using Column = std::array<std::int64_t, kMaxDim - 1>;
+
+struct ColumnHash {
+  std::size_t operator()(const Column& c) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (std::int64_t v : c) h = (h ^ static_cast<std::uint64_t>(v)) * 0x100000001b3ull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+/// Cells ordered by their last coordinate first and their first coordinate last, so that the
+/// cells of one column follow each other by their first coordinate.
+bool column_less(const Cell& a, const Cell& b) {
+  for (std::size_t d = kMaxDim; d-- > 0;)
+    if (a[d] != b[d]) return a[d] < b[d];
+  return false;
+}
+
+Column column_of(const Cell& c) { return {c[1], c[2], c[3]}; }
+
 /// Points sorted by grid cell, for "all points within one bandwidth" queries. The occupied
-/// cells are hashed to their range of points: a query looks up its 3^dim cells in O(1) each
-/// (a binary search over all points per cell would be most of mean-shift's time at N = 3000). The
-/// coordinates and weights are copied in cell order, so that a query reads them in sequence.
+/// cells are grouped by column (cells that differ in their first coordinate only), and the
+/// columns hashed to their cells: a query looks up 3^(dim−1) columns, each in O(1), and reads
+/// the up to three cells it needs of each as one stretch of points (27 lookups per step of a
+/// rotation mode were most of mean shift's time). The coordinates and weights are copied in
+/// cell order, so that a query reads them in sequence.
 class Grid {
  public:
   Grid(const std::vector<double>& scaled, const std::vector<double>& weights, std::size_t dim)
@@ -48,18 +71,21 @@ class Grid {
     cells_.resize(n);
     for (std::size_t i = 0; i < n; ++i) cells_[i] = cell_of(&scaled[i * dim]);
     std::stable_sort(order_.begin(), order_.end(),
-                     [&](std::size_t a, std::size_t b) { return cells_[a] < cells_[b]; });
+                     [&](std::size_t a, std::size_t b) { return column_less(cells_[a], cells_[b]); });
     sorted_.resize(scaled.size());
     weight_.resize(n);
     for (std::size_t k = 0; k < n; ++k) {
       std::copy_n(&scaled[order_[k] * dim], dim, &sorted_[k * dim]);
       weight_[k] = weights.empty() ? 1.0 : weights[order_[k]];
     }
-    ranges_.reserve(n);
     for (std::size_t k = 0; k < n;) {
       std::size_t e = k + 1;
       while (e < n && cells_[order_[e]] == cells_[order_[k]]) ++e;
-      ranges_.emplace(cells_[order_[k]], std::make_pair(k, e));
+      const Column column = column_of(cells_[order_[k]]);
+      if (cell_runs_.empty() || column_of(cells_[order_[cell_runs_.back().begin_]]) != column)
+        columns_.emplace(column, std::make_pair(cell_runs_.size(), cell_runs_.size()));
+      columns_[column].second = cell_runs_.size() + 1;
+      cell_runs_.push_back({cells_[order_[k]][0], k, e});
       k = e;
     }
   }
@@ -70,24 +96,35 @@ class Grid {
     return c;
   }
 
-  /// Calls f(k, d2) for every point within distance `radius` (≤ 1) of x, in ascending cell
-  /// order; k is the point's position in order() (its coordinates: at(k), its weight: weight(k)).
-  /// Dim is the dimension, fixed at compile time so that the distance loop unrolls.
+  /// Calls f(k, d2) for every point within distance `radius` (≤ 1) of x, the cells around x's
+  /// in the order of their offsets with the first coordinate varying fastest; k is the point's
+  /// position in order() (its coordinates: at(k), its weight: weight(k)). Dim is the
+  /// dimension, fixed at compile time so that the distance loop unrolls.
   template <std::size_t Dim, class F>
   void for_each_near(const double* x, double radius, F&& f) const {
     const Cell base = cell_of(x);
-    constexpr std::size_t kCombos = Dim == 1 ? 3 : Dim == 2 ? 9 : Dim == 3 ? 27 : 81;
-    static const std::array<Cell, kCombos> kOffsets = [] {
-      std::array<Cell, kCombos> offsets{};
-      for (std::size_t combo = 0; combo < kCombos; ++combo) offsets[combo] = neighbour_cell(Cell{}, combo, Dim);
+    constexpr std::size_t kColumns = Dim == 1 ? 1 : Dim == 2 ? 3 : Dim == 3 ? 9 : 27;
+    static const std::array<Cell, kColumns> kOffsets = [] {
+      std::array<Cell, kColumns> offsets{};
+      for (std::size_t combo = 0; combo < kColumns; ++combo) {
+        const Cell c = neighbour_cell(Cell{}, combo, Dim - 1);
+        for (std::size_t d = 0; d + 1 < Dim; ++d) offsets[combo][d + 1] = c[d];
+      }
       return offsets;
     }();
-    for (std::size_t combo = 0; combo < kCombos; ++combo) {
+    for (std::size_t combo = 0; combo < kColumns; ++combo) {
       Cell cell = base;
-      for (std::size_t d = 0; d < Dim; ++d) cell[d] += kOffsets[combo][d];
-      const auto range = ranges_.find(cell);
-      if (range == ranges_.end()) continue;
-      for (std::size_t k = range->second.first; k < range->second.second; ++k) {
+      for (std::size_t d = 1; d < Dim; ++d) cell[d] += kOffsets[combo][d];
+      const auto column = columns_.find(column_of(cell));
+      if (column == columns_.end()) continue;
+      // Its cells from base − 1 to base + 1 along the first coordinate: one stretch of points.
+      auto first = std::lower_bound(cell_runs_.begin() + long(column->second.first),
+                                    cell_runs_.begin() + long(column->second.second), base[0] - 1,
+                                    [](const CellRun& r, std::int64_t v) { return r.x_ < v; });
+      auto last = first;
+      while (last != cell_runs_.begin() + long(column->second.second) && last->x_ <= base[0] + 1) ++last;
+      if (first == last) continue;
+      for (std::size_t k = first->begin_; k < (last - 1)->end_; ++k) {
         const double* p = &sorted_[k * Dim];
         double d2 = 0.0;
         for (std::size_t d = 0; d < Dim; ++d) d2 += (p[d] - x[d]) * (p[d] - x[d]);
@@ -102,12 +139,18 @@ class Grid {
   double weight(std::size_t k) const { return weight_[k]; }
 
  private:
+  /// An occupied cell: its first coordinate and its points, [begin_, end_) in order_.
+  struct CellRun {
+    std::int64_t x_;
+    std::size_t begin_, end_;
+  };
   std::size_t dim_;
   std::vector<std::size_t> order_;
   std::vector<Cell> cells_;
   std::vector<double> sorted_;  ///< coordinates in order_'s order
   std::vector<double> weight_;  ///< weights in order_'s order
-  std::unordered_map<Cell, std::pair<std::size_t, std::size_t>, CellHash> ranges_;  ///< into order_
+  std::vector<CellRun> cell_runs_;  ///< occupied cells in order_'s order
+  std::unordered_map<Column, std::pair<std::size_t, std::size_t>, ColumnHash> columns_;  ///< into cell_runs_
 };
 
 struct Seed {
