@@ -334,14 +334,19 @@ class ElementFinder {
     return out;
   }
 
-  /// Share of `set`'s samples that t carries onto samples of element `target`.
-  double share_onto(const SampleSet& set, const Affine& t, std::size_t target) const {
+  /// Does t carry at least kCorrespondShare of `set`'s samples onto samples of element
+  /// `target`? The samples are tested until the answer is settled either way.
+  bool carries_onto(const SampleSet& set, const Affine& t, std::size_t target) const {
+    if (set.empty()) return false;
+    const double n = double(set.size());
     std::size_t ok = 0;
-    for (std::uint32_t k : set) {
+    for (std::size_t k = 0; k < set.size(); ++k) {
+      if (double(ok) / n >= kCorrespondShare) return true;
+      if (double(ok + set.size() - k) / n < kCorrespondShare) return false;
       std::uint32_t hit = 0;
-      if (maps(k, t, hit) && owner_[hit] == long(target)) ++ok;
+      if (maps(set[k], t, hit) && owner_[hit] == long(target)) ++ok;
     }
-    return set.empty() ? 0.0 : double(ok) / double(set.size());
+    return double(ok) / n >= kCorrespondShare;
   }
 
   std::size_t add_element(const SampleSet& set) {
@@ -354,7 +359,7 @@ class ElementFinder {
     const long oi = owner_[m.i_], oj = owner_[m.j_];
     if (oi >= 0 && oi == oj) {  // a reflection of one element onto itself: its class is symmetric
       if (is_mirrored(m.transform_) && self_checked_.insert(oi).second &&
-          share_onto(sets_[std::size_t(oi)], m.transform_, std::size_t(oi)) >= kCorrespondShare)
+          carries_onto(sets_[std::size_t(oi)], m.transform_, std::size_t(oi)))
         self_maps_.push_back({sets_[std::size_t(oi)], m.transform_});
       return;
     }
@@ -363,8 +368,8 @@ class ElementFinder {
     if (oi >= 0 && oj >= 0) {
       // One rigid and one mirrored correspondence per pair at most; the better fit wins later.
       if (!checked_.insert({std::min(oi, oj), std::max(oi, oj), is_mirrored(m.transform_)}).second) return;
-      if (share_onto(sets_[std::size_t(oi)], m.transform_, std::size_t(oj)) >= kCorrespondShare &&
-          lengths_agree(sets_[std::size_t(oi)], sets_[std::size_t(oj)], m.transform_))
+      if (lengths_agree(sets_[std::size_t(oi)], sets_[std::size_t(oj)], m.transform_) &&
+          carries_onto(sets_[std::size_t(oi)], m.transform_, std::size_t(oj)))
         links_.push_back({std::size_t(oi), std::size_t(oj), m.transform_});
       return;
     }
@@ -392,7 +397,7 @@ class ElementFinder {
       return;
     if (oj >= 0) {  // the partner exists: p must map onto it
       int& failures = partner_failures_[std::size_t(oj)];
-      if (share_onto(p, t, std::size_t(oj)) < kCorrespondShare) {
+      if (!carries_onto(p, t, std::size_t(oj))) {
         ++failures;
         return;
       }
