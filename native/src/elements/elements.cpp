@@ -16,6 +16,7 @@
 #include "transform_fit.h"
 #include "vecsym/analytic_shapes.h"
 #include "vecsym/elements.h"
+#include "element_classes.h"
 
 namespace vecsym {
 namespace {
@@ -52,11 +53,7 @@ constexpr std::size_t kLongCurveSamples = 16;
 /// An element under construction: its samples, sorted.
 using SampleSet = std::vector<std::uint32_t>;
 
-/// A correspondence between two elements: `t` carries a onto b.
-struct Link {
-  std::size_t a_, b_;
-  Affine t_;
-};
+using Link = Correspondence;
 
 class ElementFinder {
  public:
@@ -516,16 +513,15 @@ class ElementFinder {
     return e;
   }
 
-  /// Classes by union-find over correspondences, rigid ones first so that frames are mirrored
-  /// only where no rotation explains the element; frames by composing refitted transforms from
-  /// the prototype (the element with the smallest index) outwards.
+  /// Classes by union-find over correspondences (build_classes), best fits first so that frames
+  /// are mirrored only where no rotation explains the element; frames by composing refitted
+  /// transforms from the prototype (the element with the smallest index) outwards.
   Elements finish() {
     Elements out;
-    const std::size_t n = sets_.size();
     for (const SampleSet& set : sets_) out.elements_.push_back(describe(set));
     // Best fitting correspondences first; a mirrored one must fit clearly better than a rigid
     // one to win (a symmetric motif is a rotated copy, not a mirrored one).
-    // The refits are independent (N = 3000: 148,000 of them): chunks on the threads, each
+    // The refits are independent (N = 3000: about 100,000 of them): chunks on the threads, each
     // writing its own slots.
     std::vector<std::pair<double, Link>> ranked(links_.size());
     constexpr std::size_t kChunk = 64;
@@ -538,57 +534,9 @@ class ElementFinder {
     });
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const auto& x, const auto& y) { return x.first < y.first; });
-    std::vector<Link> links;
+    std::vector<Correspondence> links;
     for (const auto& r : ranked) links.push_back(r.second);
-    std::vector<std::size_t> parent(n);
-    std::iota(parent.begin(), parent.end(), 0);
-    auto root = [&](std::size_t i) {
-      while (parent[i] != i) i = parent[i] = parent[parent[i]];
-      return i;
-    };
-    std::vector<std::vector<std::pair<std::size_t, Affine>>> tree(n);  // spanning forest
-    for (const Link& l : links) {
-      const std::size_t ra = root(l.a_), rb = root(l.b_);
-      if (ra == rb) continue;
-      parent[std::max(ra, rb)] = std::min(ra, rb);
-      tree[l.a_].push_back({l.b_, l.t_});
-      tree[l.b_].push_back({l.a_, l.t_.inverse()});
-    }
-    std::vector<bool> placed(n, false);
-    for (std::size_t proto = 0; proto < n; ++proto) {
-      if (placed[proto]) continue;
-      ElementClass cls;
-      cls.prototype_ = proto;
-      std::vector<std::size_t> stack{proto};
-      out.elements_[proto].from_prototype_ = Affine::identity();
-      placed[proto] = true;
-      while (!stack.empty()) {
-        const std::size_t a = stack.back();
-        stack.pop_back();
-        cls.elements_.push_back(a);
-        for (const auto& [b, t] : tree[a]) {
-          if (placed[b]) continue;
-          placed[b] = true;
-          // x_b = x_a · t, so prototype → b is (prototype → a) then t.
-          out.elements_[b].from_prototype_ = out.elements_[a].from_prototype_ * t;
-          stack.push_back(b);
-        }
-      }
-      std::sort(cls.elements_.begin(), cls.elements_.end());
-      for (std::size_t e : cls.elements_) {
-        Element& el = out.elements_[e];
-        el.class_ = out.classes_.size();
-        // Scales composed along the correspondences drift (closest-point fits slide along the
-        // curves); the ratio of curve lengths is the element's scale (§4.6 "size of the elements").
-        const double by_length = el.length_ / std::max(out.elements_[proto].length_, 1e-300);
-        const double fitted = similarity_scale(el.from_prototype_);
-        if (std::abs(std::log(fitted)) > std::log1p(kScaledClass) && fitted > 0)
-          el.from_prototype_ = el.from_prototype_ * Geom::Translate(-el.centroid_) *
-                               Geom::Scale(by_length / fitted) * Geom::Translate(el.centroid_);
-        el.frame_ = frame_from_affine(el.from_prototype_);
-      }
-      out.classes_.push_back(std::move(cls));
-    }
+    build_classes(out, links, kScaledClass);
     // A reflection of one element onto itself makes its class symmetric (§4.5 pairs may then
     // use either frame): in prototype terms, S = F_e · t · F_e⁻¹.
     for (const auto& [set, t] : self_maps_) {
