@@ -77,3 +77,52 @@ TEST_CASE("mean-shift agrees with a brute-force window mean and is deterministic
     for (int d = 0; d < 3; ++d) CHECK(a[m].center_[d] == Approx(sum[d] / n).margin(1e-3));
   }
 }
+
+TEST_CASE("in 1 to 4 dimensions, windows across cells and columns hold every point within one bandwidth",
+          "[mean_shift]") {
+  // A dense cloud a few bandwidths wide: every window spans cells of several columns, so a
+  // neighbour cell left out of a window would move a mode off its window's mean.
+  for (std::size_t dim = 1; dim <= 4; ++dim) {
+    INFO("dimension " << dim);
+    std::mt19937_64 rng(31 + dim);
+    std::vector<double> pts;
+    const std::size_t n = 600;
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t d = 0; d < dim; ++d) pts.push_back(uniform(rng, -3.0, 3.0) + (k % 2) * 7.0);
+    const auto modes = mean_shift(pts, dim, {});
+    REQUIRE_FALSE(modes.empty());
+    auto dist2 = [&](std::size_t i, const std::vector<double>& c) {
+      double d2 = 0.0;
+      for (std::size_t d = 0; d < dim; ++d) d2 += (pts[i * dim + d] - c[d]) * (pts[i * dim + d] - c[d]);
+      return d2;
+    };
+    std::vector<long> owner(n, -1);
+    for (std::size_t m = 0; m < modes.size(); ++m) {
+      // The mode is the mean of the points within one bandwidth of it, and its weight their number.
+      std::vector<double> sum(dim, 0.0);
+      double count = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (dist2(i, modes[m].center_) <= 1.0) {
+          for (std::size_t d = 0; d < dim; ++d) sum[d] += pts[i * dim + d];
+          ++count;
+        }
+      REQUIRE(count > 0);
+      CHECK(modes[m].weight_ == count);
+      for (std::size_t d = 0; d < dim; ++d) CHECK(modes[m].center_[d] == Approx(sum[d] / count).margin(1e-3));
+      for (std::size_t i : modes[m].members_) owner[i] = long(m);
+    }
+    // Each point belongs to its nearest mode within one bandwidth (the first of equals), or none.
+    for (std::size_t i = 0; i < n; ++i) {
+      long nearest = -1;
+      double best = 1.0;
+      for (std::size_t m = 0; m < modes.size(); ++m) {
+        const double d2 = dist2(i, modes[m].center_);
+        if (d2 <= 1.0 && (nearest < 0 || d2 < best)) {
+          nearest = long(m);
+          best = d2;
+        }
+      }
+      CHECK(owner[i] == nearest);
+    }
+  }
+}
