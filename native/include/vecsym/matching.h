@@ -16,9 +16,9 @@ const char* to_string(SymmetryType type);
 /// One accepted correspondence p_i -> q_j (paper §3: T = (d, θ, φ, s)).
 struct Match {
   std::uint32_t i_ = 0, j_ = 0;   ///< sample indices
-  SymmetryType type_ = SymmetryType::kTranslation;
   Affine transform_;              ///< similarity mapping the neighbourhood of i onto that of j
   double scale_ = 1.0;            ///< s (ratio of signatures; 1 for rigid types)
+  SymmetryType type_ = SymmetryType::kTranslation;  ///< last, with the flags: 72 bytes in all
   bool reversed_ = false;         ///< neighbour order reverses (i+k ↔ j−k)
   bool corner_ = false;           ///< matched as corner features (straight-line art)
 };
