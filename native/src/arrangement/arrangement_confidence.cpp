@@ -9,13 +9,13 @@
 #include <numeric>
 
 #include "arrangement_detail.h"
-#include "rtree.h"
 #include "vecsym/curve_length.h"
 
 namespace vecsym {
 
 namespace {
 
+using arrangement_detail::CentroidTree;
 using arrangement_detail::Item;
 
 /// A step keeps the spacing rule when it is within this fraction of the chain's median step.
@@ -316,17 +316,6 @@ double smooth_share(const Arrangement& a, const std::vector<Item>& units, const 
   return 1.0 - share(rough, tested);
 }
 
-/// Element centroids, for the crowding test (an element near a unit): a scan of every element
-/// per unit was most of rating the arrangements of a large drawing.
-using CentroidTree = bgi::rtree<std::pair<BPoint, std::size_t>, bgi::quadratic<16>>;
-
-CentroidTree centroid_tree(const Elements& elements) {
-  std::vector<std::pair<BPoint, std::size_t>> entries;
-  for (std::size_t e = 0; e < elements.elements_.size(); ++e)
-    entries.push_back({BPoint(elements.elements_[e].centroid_.x(), elements.elements_[e].centroid_.y()), e});
-  return CentroidTree(entries.begin(), entries.end());
-}
-
 double confidence(const Arrangement& a, const Elements& elements, const SegmentGrid& grid,
                   const std::vector<char>& owned, const CentroidTree& centroids) {
   const std::vector<Item> units = step_units(a, elements);
@@ -395,7 +384,7 @@ void rate_arrangements(std::vector<Arrangement>& arrangements, const Elements& e
   if (arrangements.empty()) return;
   const SegmentGrid grid(samples);
   const std::vector<char> owned = arranged_samples(arrangements, elements, samples);
-  const CentroidTree centroids = centroid_tree(elements);
+  const CentroidTree centroids = arrangement_detail::centroid_tree(elements);  // crowding
   for (Arrangement& a : arrangements) a.confidence_ = confidence(a, elements, grid, owned, centroids);
   arrangements.erase(std::remove_if(arrangements.begin(), arrangements.end(),
                                     [&](const Arrangement& a) { return a.confidence_ < options.min_confidence_; }),

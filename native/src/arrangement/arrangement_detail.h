@@ -7,6 +7,7 @@
 
 #include <2geom/path.h>
 
+#include "rtree.h"
 #include "vecsym/arrangement.h"
 #include "vecsym/elements.h"
 
@@ -51,6 +52,12 @@ struct Chain {
   std::vector<std::uint32_t> items_;
   bool closed_ = false;
 };
+
+/// Element centroids in an rtree, each with its position in `which` (every element, by index,
+/// when `which` is null): nearest and nearby elements in log time where a scan of every element
+/// per element is quadratic.
+using CentroidTree = bgi::rtree<std::pair<BPoint, std::size_t>, bgi::quadratic<16>>;
+CentroidTree centroid_tree(const Elements& elements, const std::vector<std::size_t>* which = nullptr);
 
 /// Every item paired with its `neighbours` nearest items (Boost.Geometry rtree), each pair once,
 /// sorted by (a_, b_). Near-linear: the base spacing of an arrangement is among the first few

@@ -7,8 +7,8 @@
 #include <map>
 #include <set>
 
+#include "arrangement_detail.h"
 #include "arrangement_limits.h"
-#include "rtree.h"
 
 namespace vecsym {
 namespace {
@@ -57,15 +57,8 @@ struct Nearest {
 /// nearest partners of every pair of classes were a scan of one class per element.
 class NearestIndex {
  public:
-  NearestIndex(const Elements& elements, const std::vector<std::size_t>& to) : elements_(elements) {
-    std::vector<Entry> entries;
-    for (std::size_t k = 0; k < to.size(); ++k) {
-      const Point c = elements.elements_[to[k]].centroid_;
-      entries.push_back({BPoint(c.x(), c.y()), k});
-    }
-    tree_ = Tree(entries.begin(), entries.end());
-    to_ = &to;
-  }
+  NearestIndex(const Elements& elements, const std::vector<std::size_t>& to)
+      : elements_(elements), to_(&to), tree_(arrangement_detail::centroid_tree(elements, &to)) {}
 
   /// As a scan of `to` in order (a nearer one replaces the nearest, strictly): the three nearest
   /// (`from` may be one of them) taken in that order.
@@ -92,10 +85,9 @@ class NearestIndex {
 
  private:
   using Entry = std::pair<BPoint, std::size_t>;  // centroid, position in to_
-  using Tree = bgi::rtree<Entry, bgi::quadratic<16>>;
   const Elements& elements_;
   const std::vector<std::size_t>* to_ = nullptr;
-  Tree tree_;
+  arrangement_detail::CentroidTree tree_;
 };
 
 /// The group element of `members` (the lead first): their curves together (Fig. 13, "merging the

@@ -49,6 +49,16 @@ std::vector<Cluster> collect(const std::vector<double>& modes, const std::vector
 
 }  // namespace
 
+CentroidTree centroid_tree(const Elements& elements, const std::vector<std::size_t>* which) {
+  std::vector<std::pair<BPoint, std::size_t>> entries;
+  const std::size_t n = which ? which->size() : elements.elements_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point c = elements.elements_[which ? (*which)[k] : k].centroid_;
+    entries.push_back({BPoint(c.x(), c.y()), k});
+  }
+  return CentroidTree(entries.begin(), entries.end());
+}
+
 std::vector<Pair> candidate_pairs(const std::vector<Item>& items, int neighbours) {
   std::vector<Value> values;
   values.reserve(items.size());
