@@ -1,13 +1,19 @@
 /// Matching (paper §4.3): signature candidates, Eq. 2 neighbourhood test, transform classes,
-/// reversed path direction, corners, scaling, determinism. (Local look-alikes between unrelated
-/// shapes do match here: rejecting them is verification's job, test_symmetry.)
+/// reversed path direction, corners, scaling, determinism, copies carried from their original.
+/// (Local look-alikes between unrelated shapes do match here: rejecting them is verification's
+/// job, test_symmetry.)
 #include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
 
 #include <2geom/transforms.h>
 
 #include "support/scene_builder.h"
 #include "support/scenes.h"
 #include "vecsym/matching.h"
+
+#include "run_copies.h"
 
 using namespace vecsym;
 
@@ -134,4 +140,50 @@ TEST_CASE("matching that reads an earlier pass gives exactly the matches of a fu
   for (std::size_t k = 0; k < full.size(); ++k) flipped += read[k].reversed_ != full[k].reversed_;
   CHECK(flipped > 0);
   CHECK(flipped < full.size());  // the pairs with the new curves are tested again
+}
+
+namespace {
+/// `t` with every coefficient rounded to six decimals, as transform attributes are written.
+Affine rounded(const Affine& t) {
+  Affine r;
+  for (int k = 0; k < 6; ++k) r[k] = std::round(t[k] * 1e6) / 1e6;
+  return r;
+}
+}  // namespace
+
+TEST_CASE("runs pasted and turned take their original's matches, the same as testing them", "[matching]") {
+  // A leaf (outline and open vein) and a bolt (corners), each with copies turned and moved by
+  // rounded transforms; beside them shapes that are no copies: a mirrored and a scaled leaf.
+  const Geom::PathVector leaf = vecsym::testing::motif("leaf").paths_ * Geom::Scale(100) * Geom::Translate(100, 100);
+  const Geom::PathVector bolt = vecsym::testing::motif("bolt").paths_ * Geom::Scale(80) * Geom::Translate(150, 700);
+  const Geom::PathVector frame(Geom::Path(Geom::Rect(0, 0, 1000, 1000)));
+  std::vector<Geom::PathVector> shapes = {frame, leaf, bolt};
+  for (int k = 1; k <= 4; ++k) {
+    shapes.push_back(leaf * rounded(Geom::Rotate(0.9 * k) * Geom::Translate(180.0 * k, 60.0 * k)));
+    shapes.push_back(bolt * rounded(Geom::Rotate(-1.3 * k) * Geom::Translate(150.0 * k, -40.0 * k)));
+  }
+  shapes.push_back(leaf * Geom::Scale(-1, 1) * Geom::Translate(900, 300));
+  shapes.push_back(leaf * Geom::Scale(1.6) * Geom::Rotate(0.3) * Geom::Translate(300, 500));
+  const Samples s = sample(vecsym::test::make_scene(shapes));
+
+  // The copies are found, and only they: 4 of each leaf run and of the bolt.
+  const RunCopies copies = find_run_copies(s, 1e-5 * s.scale_.scene_size_);
+  const long found = std::count_if(copies.original_.begin(), copies.original_.end(), [](long o) { return o >= 0; });
+  CHECK(found == 4 * long(leaf.size() + bolt.size()));
+
+  MatchOptions tested;
+  tested.copies_ = false;
+  const std::vector<Match> all = match(s, tested);
+  REQUIRE(all.size() > 100);
+  for (int threads : {1, 2}) {
+    const std::vector<Match> carried = match(s, {}, threads);
+    REQUIRE(carried.size() == all.size());
+    std::size_t far = 0;
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      const Match &a = carried[k], &b = all[k];
+      CHECK((a.i_ == b.i_ && a.j_ == b.j_ && a.type_ == b.type_ && a.reversed_ == b.reversed_ && a.corner_ == b.corner_));
+      for (int c = 0; c < 6; ++c) far += std::abs(a.transform_[c] - b.transform_[c]) > 1e-6 * (c < 4 ? 1 : s.scale_.scene_size_);
+    }
+    CHECK(far == 0);
+  }
 }

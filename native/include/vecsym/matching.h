@@ -58,6 +58,10 @@ struct MatchOptions {
   bool reflection_ = true, rotation_ = true, translation_ = true, scaling_ = true;
   /// Use corners (tangent discontinuities) as features for straight-line art.
   bool corners_ = true;
+  /// Runs that repeat an earlier run under a rotation and a translation (the same path data
+  /// placed again) take their original's outcomes moved, instead of being tested again: the
+  /// tests read the same numbers moved, so the matches are the same up to rounding (default on).
+  bool copies_ = true;
   /// Matching stops at the next chunk of sources once this has passed (default: no limit); the
   /// pipeline sets it from DetectOptions::time_limit_.
   Deadline deadline_;

@@ -1,6 +1,7 @@
 #pragma once
 /// Scene ─► Samples: arc-length spaced points with normal, curvature signature, weight and
 /// line/corner flags (paper §4.1–4.2). Stored as a structure of arrays.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -80,6 +81,12 @@ struct Samples {
   /// remembering the piece between two samples that the last query fell in. The queries of one
   /// foot-point search (SampleIndex::maps_onto) or of one neighbour's phases (matching, §4.3)
   /// mostly fall in the same piece again, and then cost a Hermite evaluation and nothing else.
+  /// A query past an open run's end by at most this fraction of the spacing lands on the end
+  /// (an error of a thousandth of d_s): copies of a stroke placed by rounded transforms differ
+  /// in arc length by far less, and whether their neighbourhoods reach the ends of each other's
+  /// runs (§4.3) must not depend on that rounding.
+  static constexpr double kOpenEndSlack = 1e-3;
+
   class Along {
    public:
     /// Queries from sample i; the first piece is searched for from sample `from` of i's run.
@@ -100,8 +107,10 @@ struct Samples {
         } else if (target < 0 || target >= length_) {
           target = wrapped(target);
         }
-      } else if (target < -1e-9 * length_ || target > last_ + 1e-9 * length_) {
+      } else if (target < -slack_ || target > last_ + slack_) {
         return false;
+      } else {
+        target = std::clamp(target, 0.0, last_);
       }
       if (!(target >= s0_ && target < s1_)) return locate(target, out);
       evaluate(target, out);
@@ -128,6 +137,7 @@ struct Samples {
     std::size_t begin_, end_, cursor_;
     bool closed_;
     double length_, last_, origin_;
+    double slack_;  ///< past an open run's ends by at most this, a query lands on the end (kOpenEndSlack)
     // The piece [s0_, s1_): empty (s0_ > s1_) until one with a length is found.
     double s0_, s1_, h_;
     bool cusp_;

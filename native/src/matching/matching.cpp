@@ -9,7 +9,10 @@
 
 #include "match_candidates.h"
 #include "match_classify.h"
+#include "match_features.h"
+#include "match_pairs.h"
 #include "parallel.h"
+#include "run_copies.h"
 #include "transform_fit.h"
 
 namespace vecsym {
@@ -29,14 +32,6 @@ namespace {
 /// Uniform double in [0, 1) from 53 random bits (portable, unlike std distributions).
 double uniform01(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
 
-
-/// A candidate transform from one pair before the neighbourhood test: x ↦ M·(x − p) + q.
-struct Hypothesis {
-  double m_[4];      ///< linear part, row-major (m00 m01 m10 m11)
-  bool mirrored_ = false;
-  double scale_ = 1.0;
-  int direction_ = 1;  ///< +1: neighbour i+k ↔ j+k; −1: i+k ↔ j−k
-};
 
 class Matcher {
  public:
@@ -59,9 +54,8 @@ class Matcher {
 
   /// Classification, corner edges and the signature indices: what match_source() reads.
   void prepare() {
-    classify_samples();
-    measure_edges();
-    build_indices();
+    f_ = match_features(s_, o_);
+    if (o_.copies_) copies_ = find_run_copies(s_, kCopyTolerance * size_);
   }
 
   /// The sources, in order (the random skipping is sequential): curvature-driven random
@@ -75,9 +69,9 @@ class Matcher {
       // Short curves (fewer than 2·N_nb samples) have too few sources to spare: never skipped.
       const bool short_run = run.size() < std::size_t(2 * o_.neighbourhood_);
       for (std::size_t i = run.begin_; i < run.end_; ++i) {
-        if (!usable_[i]) continue;
+        if (!f_.usable_[i]) continue;
         const double r = uniform01(rng);
-        if (!short_run && !corner_[i] && r > keep_probability(i) && skipped < o_.max_skip_) {
+        if (!short_run && !f_.corner_[i] && r > keep_probability(i) && skipped < o_.max_skip_) {
           ++skipped;
           continue;
         }
@@ -106,35 +100,105 @@ class Matcher {
   std::vector<Match> run(int threads) {
     prepare();
     const std::vector<std::uint32_t> sources = this->sources();
+    if (!copies_.any()) return concatenated(test(sources, threads, false).kept_);
+    const std::vector<std::uint32_t> tested = tested_for(sources);
+    Outcomes outcomes = test(tested, threads, true);
+    // Under a match budget: the copies' matches are about their originals' in number, so the
+    // outcomes predict the total without a pilot; over the budget, fewer candidates are
+    // examined (as plan_budget does) and the originals are tested again with them.
+    if (o_.max_matches_ > 0) {
+      const double predicted = predicted_matches(sources, tested, outcomes);
+      if (predicted > double(o_.max_matches_)) {
+        candidates_ = std::max(1, int(double(candidates_) * double(o_.max_matches_) / predicted));
+        pool_ = std::size_t(candidates_) * std::size_t(std::max(1, o_.candidate_pool_));
+        earlier_ = nullptr;
+        if (o_.degraded_) o_.degraded_->candidates_ = candidates_;
+        outcomes = test(tested, threads, true);
+      }
+    }
+    return concatenated(carried(sources, tested, outcomes, threads));
+  }
+
+ private:
+  /// Positions and arc lengths of a copy (run_copies.h) agree with its original's within this
+  /// fraction of the scene size.
+  static constexpr double kCopyTolerance = 1e-5;
+
+  /// match_source() of a list of samples, chunk by chunk (kChunk of the list each): each chunk's
+  /// matches in list order; with copies, also the rigid matches that no space took (side_: a
+  /// copy's map may fall in one, run_copies.h) and where each listed sample's matches lie.
+  struct Outcomes {
+    std::vector<std::vector<Match>> kept_, side_;
+    std::vector<std::vector<std::uint64_t>> tried_;  ///< tried_key() of each pair tested, sorted per sample
+    /// Per listed sample: its kept, side and tried ranges (begin, end each).
+    std::vector<std::array<std::size_t, 6>> at_;
+  };
+
+  static std::uint64_t tried_key(int list, std::uint32_t j) { return std::uint64_t(list) << 32 | j; }
+
+  /// Under a match budget no chunk keeps more than twice its even share, so that the matches
+  /// stay within twice the budget whatever the pilot missed.
+  std::size_t chunk_cap(std::size_t chunks) const {
+    return o_.max_matches_ > 0 ? std::max<std::size_t>(1, 2 * o_.max_matches_ / std::max<std::size_t>(1, chunks))
+                               : SIZE_MAX;
+  }
+
+  /// Matches list[k] into chunk c of `out`.
+  void match_listed(const std::vector<std::uint32_t>& list, std::size_t k, std::size_t c, Outcomes& out) const {
+    const std::uint32_t i = list[k];
+    if (out.at_.empty()) {
+      match_source(i, out.kept_[c], nullptr, nullptr);
+      return;
+    }
+    std::vector<std::uint64_t>& tried = out.tried_[c];
+    std::array<std::size_t, 6>& at = out.at_[k];
+    at[0] = out.kept_[c].size();
+    at[2] = out.side_[c].size();
+    at[4] = tried.size();
+    if (copies_.copied_[s_.run_[i]])
+      match_source(i, out.kept_[c], &out.side_[c], &tried);
+    else
+      match_source(i, out.kept_[c], nullptr, nullptr);
+    at[1] = out.kept_[c].size();
+    at[3] = out.side_[c].size();
+    at[5] = tried.size();
+    std::sort(tried.begin() + long(at[4]), tried.end());
+  }
+
+  Outcomes test(const std::vector<std::uint32_t>& list, int threads, bool with_side) {
     // Matched in chunks whose results are concatenated in order: the same matches on any
     // number of threads.
-    const std::size_t chunks = chunk_count(sources.size(), kChunk);
-    std::vector<std::vector<Match>> found(chunks);
+    const std::size_t chunks = chunk_count(list.size(), kChunk);
+    Outcomes out;
+    out.kept_.resize(chunks);
+    out.side_.resize(chunks);
+    out.tried_.resize(chunks);
+    if (with_side) out.at_.assign(list.size(), {0, 0, 0, 0, 0, 0});
     std::vector<char> done(chunks, 0), cut(chunks, 0);
-    if (o_.max_matches_ > 0) plan_budget(sources, found, done, threads);
-    // Under a budget no chunk keeps more than twice its even share, so that the matches stay
-    // within twice the budget whatever the pilot missed.
-    const std::size_t chunk_cap =
-        o_.max_matches_ > 0 ? std::max<std::size_t>(1, 2 * o_.max_matches_ / std::max<std::size_t>(1, chunks))
-                            : SIZE_MAX;
-    parallel_for_chunks(sources.size(), kChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+    if (o_.max_matches_ > 0) plan_budget(list, out, done, threads);
+    const std::size_t cap = chunk_cap(chunks);
+    parallel_for_chunks(list.size(), kChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
       if (done[c]) return;
       // Room for every candidate of every source: growing by doubling copied each chunk's
       // matches several times into fresh pages (a tenth of matching); pages never written are
       // never touched, so the peak RSS does not grow.
-      found[c].reserve((end - begin) * std::size_t(candidates_) * 2);
+      out.kept_[c].reserve((end - begin) * std::size_t(candidates_) * 2);
       for (std::size_t k = begin; k < end; ++k) {
         // Out of time: the sources not yet matched are left out (the pipeline names the stage).
         if ((k - begin) % kDeadlineStride == 0 && o_.deadline_.expired()) return;
-        match_source(sources[k], found[c]);
-        if (found[c].size() >= chunk_cap) {
-          found[c].resize(chunk_cap);
+        match_listed(list, k, c, out);
+        if (out.kept_[c].size() >= cap) {
+          out.kept_[c].resize(cap);
           cut[c] = 1;
           return;
         }
       }
     });
     if (o_.degraded_ && std::find(cut.begin(), cut.end(), 1) != cut.end()) o_.degraded_->cut_ = true;
+    return out;
+  }
+
+  static std::vector<Match> concatenated(std::vector<std::vector<Match>>&& found) {
     std::vector<Match> out;
     std::size_t total = 0;
     for (const auto& f : found) total += f.size();
@@ -146,37 +210,176 @@ class Matcher {
     return out;
   }
 
- private:
-  /// Under MatchOptions::max_matches_: matches kPilotChunks chunks spread over the sources (marked
-  /// done, their matches kept) and predicts the total from them. When the prediction passes the
-  /// budget, candidates_ shrinks in proportion (matches of repeated shapes grow with the
-  /// candidates examined), the pilot chunks are matched again with it, and the earlier pass is
-  /// not read (its candidate lists were longer).
-  void plan_budget(const std::vector<std::uint32_t>& sources, std::vector<std::vector<Match>>& found,
-                   std::vector<char>& done, int threads) {
-    const std::size_t chunks = found.size();
+  /// What is tested when runs repeat others: the sources off copies, and every usable sample of
+  /// a run that is copied (a copy's source may sit where its original's does not), in order.
+  std::vector<std::uint32_t> tested_for(const std::vector<std::uint32_t>& sources) const {
+    std::vector<std::uint32_t> out;
+    std::size_t next = 0;
+    for (std::size_t r = 0; r < s_.runs_.size(); ++r) {
+      const SampleRun& run = s_.runs_[r];
+      const std::size_t first = next;
+      while (next < sources.size() && sources[next] < run.end_) ++next;
+      if (copies_.copied_[r]) {
+        for (std::size_t i = run.begin_; i < run.end_; ++i)
+          if (f_.usable_[i]) out.push_back(std::uint32_t(i));
+      } else if (copies_.original_[r] < 0) {
+        out.insert(out.end(), sources.begin() + long(first), sources.begin() + long(next));
+      }
+    }
+    return out;
+  }
+
+  /// The matches carried() gives: each source's, or its twin's, tested count.
+  double predicted_matches(const std::vector<std::uint32_t>& sources, const std::vector<std::uint32_t>& tested,
+                           const Outcomes& o) const {
+    double total = 0.0;
+    for (std::uint32_t i : sources) {
+      const long twin = copies_.twin(s_, i);
+      const auto from = std::uint32_t(twin >= 0 ? twin : long(i));
+      const auto it = std::lower_bound(tested.begin(), tested.end(), from);
+      if (it == tested.end() || *it != from) continue;
+      const auto& at = o.at_[std::size_t(it - tested.begin())];
+      total += double(at[1] - at[0]);
+    }
+    return total;
+  }
+
+  /// The matches of every source, chunk by chunk: a tested source's own, and on a copy its
+  /// original's twin's carried over (carry()); a source whose twin is no usable sample is tested.
+  std::vector<std::vector<Match>> carried(const std::vector<std::uint32_t>& sources,
+                                          const std::vector<std::uint32_t>& tested, const Outcomes& o,
+                                          int threads) const {
+    const std::size_t chunks = chunk_count(sources.size(), kChunk), cap = chunk_cap(chunks);
+    std::vector<std::vector<Match>> found(chunks);
+    std::vector<char> cut(chunks, 0);
+    parallel_for_chunks(sources.size(), kChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+      std::vector<Match>& out = found[c];
+      for (std::size_t k = begin; k < end && out.size() < cap; ++k) {
+        if ((k - begin) % kDeadlineStride == 0 && o_.deadline_.expired()) return;
+        const std::uint32_t i = sources[k];
+        const long twin = copies_.twin(s_, i);
+        const auto from = std::uint32_t(twin >= 0 ? twin : long(i));
+        const auto it = std::lower_bound(tested.begin(), tested.end(), from);
+        if (it == tested.end() || *it != from) {
+          match_source(i, out, nullptr, nullptr);
+          continue;
+        }
+        const std::size_t t = std::size_t(it - tested.begin());
+        const std::vector<Match>& kept = o.kept_[t / kChunk];
+        const auto& at = o.at_[t];
+        const std::size_t kept_end = std::min(at[1], kept.size());
+        if (twin < 0) {
+          out.insert(out.end(), kept.begin() + long(std::min(at[0], kept_end)), kept.begin() + long(kept_end));
+          continue;
+        }
+        carry_source(i, std::uint32_t(twin), o, t, out);
+      }
+      if (out.size() > cap) {
+        out.resize(cap);
+        cut[c] = 1;
+      }
+    });
+    if (o_.degraded_ && std::find(cut.begin(), cut.end(), 1) != cut.end()) o_.degraded_->cut_ = true;
+    return found;
+  }
+
+  /// The matches of copy sample b, whose original's sample `a` was tested (o, at listed index
+  /// t): b's own candidates in order; a pair (b, x) is (a, x) moved, and a pair a did not test
+  /// is tested. The copy's own sample is its original's identity: (b, a) unmirrored is (a, b)
+  /// inverted, (b, b) mirrored is (a, b) mirrored moved.
+  void carry_source(std::uint32_t b, std::uint32_t a, const Outcomes& o, std::size_t t, std::vector<Match>& out) const {
+    const std::size_t c = t / kChunk;
+    const auto& at = o.at_[t];
+    const auto tried_begin = o.tried_[c].begin() + long(at[4]), tried_end = o.tried_[c].begin() + long(at[5]);
+    auto tried = [&](List list, std::uint32_t j) { return std::binary_search(tried_begin, tried_end, tried_key(list, j)); };
+    // a's matches, kept and side, by partner and kind: looked up for each of b's candidates.
+    auto kind_key = [](std::uint32_t j, bool mirrored, bool scaled) {
+      return std::uint64_t(j) << 2 | std::uint64_t(mirrored) << 1 | std::uint64_t(scaled);
+    };
+    std::vector<std::pair<std::uint64_t, const Match*>> by_kind;
+    for (int part = 0; part < 2; ++part) {
+      const std::vector<Match>& v = part == 0 ? o.kept_[c] : o.side_[c];
+      const std::size_t end = std::min(at[2 * std::size_t(part) + 1], v.size());
+      for (std::size_t q = at[2 * std::size_t(part)]; q < end; ++q)
+        by_kind.push_back({kind_key(v[q].j_, is_mirrored(v[q].transform_), v[q].scale_ != 1.0), &v[q]});
+    }
+    std::sort(by_kind.begin(), by_kind.end());
+    auto find = [&](std::uint32_t j, bool mirrored, bool scaled) -> const Match* {
+      const std::uint64_t key = kind_key(j, mirrored, scaled);
+      const auto it = std::lower_bound(by_kind.begin(), by_kind.end(), std::make_pair(key, static_cast<const Match*>(nullptr)));
+      return it != by_kind.end() && it->first == key ? it->second : nullptr;
+    };
+    const Affine back = copies_.placement_[s_.run_[b]].inverse();
+    auto emit = [&](const Match* m, bool inverse) {
+      if (!m) return;
+      Match d = *m;
+      d.i_ = b;
+      if (inverse) {
+        d.j_ = a;
+        d.transform_ = m->transform_.inverse();
+      } else {
+        d.transform_ = back * m->transform_;
+      }
+      if (classify(d, is_mirrored(d.transform_), d.scale_ != 1.0, eps_, o_)) out.push_back(d);
+    };
+    const Lists lists = candidate_lists(b);
+    for (List list : {kByTurn, kByCurvature, kBySlope})
+      for (std::uint32_t j : lists[list]) {
+        if (list == kBySlope) {
+          if (!tried(list, j)) {
+            test_pair(list, b, j, out);
+          } else {
+            emit(find(j, false, true), false);
+          }
+          continue;
+        }
+        if (j == b && tried(list, b)) {
+          emit(find(b, true, false), false);
+        } else if (j == a && tried(list, b) && tried(list, a)) {
+          emit(find(b, false, false), true);
+          emit(find(a, true, false), false);
+        } else if (j != a && j != b && tried(list, j)) {
+          emit(find(j, false, false), false);
+          emit(find(j, true, false), false);
+        } else {
+          pairs_.try_pair(b, j, 1.0, out);
+        }
+        if (list == kByTurn && o_.scaling_) {
+          if (j != a && j != b && tried(list, j))
+            emit(find(j, false, true), false);
+          else
+            pairs_.try_corner_scaling(b, j, out);
+        }
+      }
+  }
+
+  void plan_budget(const std::vector<std::uint32_t>& list, Outcomes& out, std::vector<char>& done, int threads) {
+    const std::size_t chunks = out.kept_.size();
     if (chunks < kPilotMinChunks) return;
     const std::size_t stride = chunks / kPilotChunks;
     std::vector<std::size_t> pilot;
     for (std::size_t p = 0; p < kPilotChunks; ++p) pilot.push_back(stride / 2 + p * stride);
     parallel_for(pilot.size(), threads, [&](std::size_t p) {
       const std::size_t c = pilot[p];
-      for (std::size_t k = c * kChunk; k < std::min(sources.size(), (c + 1) * kChunk); ++k)
-        match_source(sources[k], found[c]);
+      for (std::size_t k = c * kChunk; k < std::min(list.size(), (c + 1) * kChunk); ++k) match_listed(list, k, c, out);
     });
     std::size_t pilot_matches = 0, pilot_sources = 0;
     for (std::size_t c : pilot) {
-      pilot_matches += found[c].size();
-      pilot_sources += std::min(sources.size(), (c + 1) * kChunk) - c * kChunk;
+      pilot_matches += out.kept_[c].size();
+      pilot_sources += std::min(list.size(), (c + 1) * kChunk) - c * kChunk;
     }
-    const double predicted = double(pilot_matches) * double(sources.size()) / double(std::max<std::size_t>(1, pilot_sources));
+    const double predicted = double(pilot_matches) * double(list.size()) / double(std::max<std::size_t>(1, pilot_sources));
     if (predicted <= double(o_.max_matches_)) {
       for (std::size_t c : pilot) done[c] = 1;
       return;
     }
     candidates_ = std::max(1, int(double(candidates_) * double(o_.max_matches_) / predicted));
     pool_ = std::size_t(candidates_) * std::size_t(std::max(1, o_.candidate_pool_));
-    for (std::size_t c : pilot) std::vector<Match>().swap(found[c]);
+    for (std::size_t c : pilot) {
+      std::vector<Match>().swap(out.kept_[c]);
+      std::vector<Match>().swap(out.side_[c]);
+      std::vector<std::uint64_t>().swap(out.tried_[c]);
+    }
     earlier_ = nullptr;
     if (o_.degraded_) o_.degraded_->candidates_ = candidates_;
   }
@@ -188,15 +391,9 @@ class Matcher {
   int half_;
   int candidates_ = 1;  ///< max_candidates_, or fewer under a match budget (plan_budget)
   std::size_t pool_ = 1;  ///< rigid candidates ranked (candidate_pool_ · candidates_)
-  std::vector<char> usable_, corner_;
-  std::vector<Point> feature_;        ///< unit direction: curvature vector, or corner bisector
-  std::vector<double> feature_angle_; ///< its angle, radians (atan2 once per sample, not per pair)
-  std::vector<Keyed> by_curvature_;   ///< |κ|·size of usable curve samples
-  std::vector<Keyed> by_turn_;        ///< |turn| of corners
-  std::vector<Keyed> by_slope_;       ///< |dκ/ds|/κ², similarity invariant, for scaling
-  double kappa_ref_ = 1.0;
-  /// Corners: arc length to the previous and the next corner of the run (0 when there is none).
-  std::vector<std::pair<double, double>> edge_;
+  MatchFeatures f_;  ///< per-sample features and signature indices (prepare)
+  RunCopies copies_;  ///< runs that repeat earlier ones (MatchOptions::copies_)
+  PairTest pairs_{s_, o_, f_.corner_, f_.feature_angle_, f_.edge_};  ///< the test of one pair, reading the above
   /// An earlier pass to read outcomes from (reuse()): its matcher and matches, the twin of each
   /// sample there (or −1), where each of its sources' matches begin, and which were sources.
   const Matcher* earlier_ = nullptr;
@@ -210,87 +407,8 @@ class Matcher {
   enum List { kByCurvature, kBySlope, kByTurn, kLists };
   using Lists = std::array<std::vector<std::uint32_t>, kLists>;
 
-  void measure_edges() {
-    edge_.assign(s_.size(), {0.0, 0.0});
-    for (const SampleRun& run : s_.runs_) {
-      std::vector<std::size_t> corners;
-      for (std::size_t i = run.begin_; i < run.end_; ++i)
-        if (corner_[i]) corners.push_back(i);
-      const std::size_t n = corners.size();
-      for (std::size_t k = 0; k < n; ++k) {
-        const std::size_t c = corners[k];
-        auto gap = [&](std::size_t from, std::size_t to) {  // arc length from → to, forward
-          double d = s_.arclen_[to] - s_.arclen_[from];
-          return d <= 0 ? d + run.length_ : d;
-        };
-        if (run.closed_) {
-          edge_[c].first = gap(corners[(k + n - 1) % n], c);
-          edge_[c].second = gap(c, corners[(k + 1) % n]);
-        } else {
-          if (k > 0) edge_[c].first = s_.arclen_[c] - s_.arclen_[corners[k - 1]];
-          if (k + 1 < n) edge_[c].second = s_.arclen_[corners[k + 1]] - s_.arclen_[c];
-        }
-      }
-    }
-  }
-
   double keep_probability(std::size_t i) const {
-    return std::min(1.0, std::abs(s_.curvature_[i]) * size_ / kappa_ref_);
-  }
-
-  /// Usable sources: corners, and curve samples that are neither straight nor on a circular arc
-  /// spanning the whole neighbourhood (both leave the transform undetermined, §4.2).
-  void classify_samples() {
-    const std::size_t n = s_.size();
-    usable_.assign(n, 0);
-    corner_.assign(n, 0);
-    feature_.assign(n, Point(0, 0));
-    std::vector<double> kappas;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Point normal = s_.normal(i);
-      if (o_.corners_ && (s_.flags_[i] & kCornerFlag)) {
-        corner_[i] = 1;
-        usable_[i] = 1;
-        feature_[i] = s_.turn_[i] > 0 ? normal : -normal;
-        continue;
-      }
-      if (s_.flags_[i] & (kLineFlag | kCornerFlag)) continue;
-      const double k = s_.curvature_[i];
-      bool arc = true;
-      for (int d = -half_; d <= half_ && arc; ++d) {
-        const long nb = s_.neighbour(i, d);
-        if (nb < 0) continue;
-        if ((s_.flags_[nb] & kCornerFlag) || std::abs(s_.curvature_[nb] - k) > 0.01 * std::abs(k))
-          arc = false;
-      }
-      if (arc) continue;
-      usable_[i] = 1;
-      feature_[i] = k > 0 ? normal : -normal;
-      kappas.push_back(std::abs(k) * size_);
-    }
-    feature_angle_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) feature_angle_[i] = std::atan2(feature_[i][Geom::Y], feature_[i][Geom::X]);
-    if (!kappas.empty()) {
-      std::sort(kappas.begin(), kappas.end());
-      kappa_ref_ = std::max(1e-9, kappas[std::min(kappas.size() - 1, kappas.size() * 9 / 10)]);
-    }
-  }
-
-  void build_indices() {
-    for (std::size_t i = 0; i < s_.size(); ++i) {
-      if (!usable_[i]) continue;
-      const auto idx = static_cast<std::uint32_t>(i);
-      if (corner_[i]) {
-        by_turn_.push_back({std::abs(s_.turn_[i]), idx});
-      } else {
-        const double k = s_.curvature_[i];
-        by_curvature_.push_back({std::abs(k) * size_, idx});
-        by_slope_.push_back({std::abs(s_.curvature_slope_[i]) / (k * k), idx});
-      }
-    }
-    std::sort(by_curvature_.begin(), by_curvature_.end());
-    std::sort(by_turn_.begin(), by_turn_.end());
-    std::sort(by_slope_.begin(), by_slope_.end());
+    return std::min(1.0, std::abs(s_.curvature_[i]) * size_ / f_.kappa_ref_);
   }
 
   std::vector<std::uint32_t> candidates(const std::vector<Keyed>& index, double key, double lo, double hi) const {
@@ -300,10 +418,10 @@ class Matcher {
   Lists candidate_lists(std::uint32_t i) const {
     Lists lists;
     const double eps_s = o_.signature_tolerance_;
-    if (corner_[i]) {
+    if (f_.corner_[i]) {
       const double t = std::abs(s_.turn_[i]);
       const double tol = eps_s * t;
-      lists[kByTurn] = candidates(by_turn_, t, t - tol, t + tol);
+      lists[kByTurn] = candidates(f_.by_turn_, t, t - tol, t + tol);
       return lists;
     }
     const double k = std::abs(s_.curvature_[i]) * size_;
@@ -313,9 +431,9 @@ class Matcher {
     const double sigma = slope_signature(s_, i);
     const double stol = 2 * eps_s * sigma + eps_s;
     if (o_.reflection_ || o_.rotation_ || o_.translation_)
-      lists[kByCurvature] = best_by_slope(s_, size_, nearest_keys(by_curvature_, k, k - tol, k + tol, pool_),
+      lists[kByCurvature] = best_by_slope(s_, size_, nearest_keys(f_.by_curvature_, k, k - tol, k + tol, pool_),
                                           Signature{k, tol, sigma, stol}, std::size_t(candidates_));
-    if (o_.scaling_) lists[kBySlope] = candidates(by_slope_, sigma, sigma - stol, sigma + stol);
+    if (o_.scaling_) lists[kBySlope] = candidates(f_.by_slope_, sigma, sigma - stol, sigma + stol);
     return lists;
   }
 
@@ -354,222 +472,44 @@ class Matcher {
     return true;
   }
 
-  void match_source(std::uint32_t i, std::vector<Match>& out) const {
+  /// Matches of source i onto its candidates; `side` and `tried`, when given, receive the rigid
+  /// matches that no space took and the pairs tested (Outcomes), and the earlier pass, which
+  /// kept neither, is not read.
+  void match_source(std::uint32_t i, std::vector<Match>& out, std::vector<Match>* side,
+                    std::vector<std::uint64_t>* tried) const {
     const Lists lists = candidate_lists(i);
-    const Earlier e = earlier_of(i);
-    if (corner_[i]) {
-      for (std::uint32_t j : lists[kByTurn]) {
-        if (!reused(e, kByTurn, i, j, false, out)) try_pair(i, j, 1.0, out);
-        if (o_.scaling_ && !reused(e, kByTurn, i, j, true, out)) try_corner_scaling(i, j, out);
+    const Earlier e = side ? Earlier{} : earlier_of(i);
+    for (List list : {kByTurn, kByCurvature, kBySlope})
+      for (std::uint32_t j : lists[list]) {
+        if (tried) tried->push_back(tried_key(list, j));
+        test_pair(list, i, j, out, side, &e);
       }
-      return;
-    }
-    for (std::uint32_t j : lists[kByCurvature])
-      if (!reused(e, kByCurvature, i, j, false, out)) try_pair(i, j, 1.0, out);
-    const double ki = std::abs(s_.curvature_[i]);
-    for (std::uint32_t j : lists[kBySlope]) {
-      if (reused(e, kBySlope, i, j, true, out)) continue;
-      const double scale = ki / std::abs(s_.curvature_[j]);
-      if (scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_) try_pair(i, j, scale, out);
-    }
   }
 
-  /// Straight-line art has no curvature ratio: a scaled corner is recognised by the ratio of the
-  /// edges on both sides (arc length to the previous and next corner), which must agree.
-  void try_corner_scaling(std::uint32_t i, std::uint32_t j, std::vector<Match>& out) const {
-    const double phi = feature_angle_[j] - feature_angle_[i];
-    const Point ti = -Geom::rot90(s_.normal(i)), tj = -Geom::rot90(s_.normal(j));
-    const bool forward = Geom::dot(ti * Geom::Rotate(phi), tj) >= 0;
-    const double next_i = edge_[i].second, prev_i = edge_[i].first;
-    const double next_j = forward ? edge_[j].second : edge_[j].first;
-    const double prev_j = forward ? edge_[j].first : edge_[j].second;
-    if (!(next_i > 0) || !(prev_i > 0) || !(next_j > 0) || !(prev_j > 0)) return;
-    const double s1 = next_j / next_i, s2 = prev_j / prev_i;
-    if (std::abs(s1 / s2 - 1) > o_.signature_tolerance_ * 0.5) return;
-    const double scale = std::sqrt(s1 * s2);
-    if (scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_) try_pair(i, j, scale, out);
-  }
-
-  /// Rigid (or similarity with `scale`) and mirrored hypotheses aligning the feature directions.
-  void try_pair(std::uint32_t i, std::uint32_t j, double scale, std::vector<Match>& out) const {
-    const double bi = feature_angle_[i], bj = feature_angle_[j];
-    const Point ti = -Geom::rot90(s_.normal(i)), tj = -Geom::rot90(s_.normal(j));
-    const bool rigid = scale == 1.0;
-    for (int mirrored = 0; mirrored < 2; ++mirrored) {
-      if (!mirrored && i == j) continue;  // identity
-      if (mirrored && (!rigid || !o_.reflection_)) continue;
-      if (!mirrored && rigid && !o_.rotation_ && !o_.translation_) continue;
-      Hypothesis h;
-      h.mirrored_ = mirrored;
-      h.scale_ = scale;
-      if (mirrored) {
-        const double two_alpha = bi + bj;
-        h.m_[0] = std::cos(two_alpha); h.m_[1] = std::sin(two_alpha);
-        h.m_[2] = std::sin(two_alpha); h.m_[3] = -std::cos(two_alpha);
-      } else {
-        const double phi = bj - bi;
-        h.m_[0] = scale * std::cos(phi); h.m_[1] = -scale * std::sin(phi);
-        h.m_[2] = scale * std::sin(phi); h.m_[3] = scale * std::cos(phi);
+  /// The hypotheses of pair (i, j) from candidate list `list`; those the earlier pass `e` (when
+  /// given) tested are read from it instead.
+  void test_pair(List list, std::uint32_t i, std::uint32_t j, std::vector<Match>& out,
+                 std::vector<Match>* side = nullptr, const Earlier* e = nullptr) const {
+    const Earlier none;
+    if (!e) e = &none;
+    switch (list) {
+      case kByTurn:
+        if (!reused(*e, list, i, j, false, out)) pairs_.try_pair(i, j, 1.0, out, side);
+        if (o_.scaling_ && !reused(*e, list, i, j, true, out)) pairs_.try_corner_scaling(i, j, out);
+        return;
+      case kByCurvature:
+        if (!reused(*e, list, i, j, false, out)) pairs_.try_pair(i, j, 1.0, out, side);
+        return;
+      case kBySlope: {
+        if (reused(*e, list, i, j, true, out)) return;
+        const double scale = std::abs(s_.curvature_[i]) / std::abs(s_.curvature_[j]);
+        if (scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_) pairs_.try_pair(i, j, scale, out);
+        return;
       }
-      const Point mt(h.m_[0] * ti[Geom::X] + h.m_[1] * ti[Geom::Y],
-                     h.m_[2] * ti[Geom::X] + h.m_[3] * ti[Geom::Y]);
-      h.direction_ = Geom::dot(mt, tj) >= 0 ? 1 : -1;
-      if (!quick_test(i, j, h)) continue;
-      Match m;
-      if (refine(i, j, h, m)) out.push_back(m);
+      case kLists: return;
     }
   }
 
-  Point apply(const Hypothesis& h, std::size_t i, std::size_t j, Point x) const {
-    const Point d = x - s_.point(i);
-    return Point(h.m_[0] * d[Geom::X] + h.m_[1] * d[Geom::Y],
-                 h.m_[2] * d[Geom::X] + h.m_[3] * d[Geom::Y]) + s_.point(j);
-  }
-
-  /// Signed arc offsets from sample i to its neighbours i+k, k = −half..half (index k + half);
-  /// false when fewer than half_ neighbours exist on an open run.
-  bool offsets(std::size_t i, std::array<double, 64>& off, std::array<long, 64>& idx) const {
-    const SampleRun& run = s_.runs_[s_.run_[i]];
-    int present = 0;
-    for (int k = -half_; k <= half_; ++k) {
-      const long nb = s_.neighbour(i, k);
-      idx[std::size_t(k + half_)] = nb;
-      if (nb >= 0 && k != 0) ++present;
-    }
-    // Accumulate gaps outward from i so that wrapping on small closed runs stays monotonic.
-    off[std::size_t(half_)] = 0.0;
-    for (int dir = -1; dir <= 1; dir += 2) {
-      double acc = 0.0;
-      long prev = static_cast<long>(i);
-      for (int k = 1; k <= half_; ++k) {
-        const long nb = idx[std::size_t(half_ + dir * k)];
-        if (nb < 0) break;
-        double gap = std::abs(s_.arclen_[nb] - s_.arclen_[prev]);
-        if (run.closed_ && ((dir > 0 && nb == long(run.begin_)) || (dir < 0 && prev == long(run.begin_))))
-          gap = run.length_ - s_.arclen_[dir > 0 ? prev : nb];
-        acc += gap;
-        off[std::size_t(half_ + dir * k)] = dir * acc;
-        prev = nb;
-      }
-    }
-    return present >= needed(i);
-  }
-
-  /// Neighbours the Eq. 2 test needs: N_nb/2, or all but one sample of a shorter open run (a
-  /// short stroke still matches; verification guards the result).
-  int needed(std::size_t i) const {
-    const SampleRun& run = s_.runs_[s_.run_[i]];
-    if (run.closed_) return half_;
-    return std::max(2, std::min(half_, int(run.size()) - 1));
-  }
-
-  /// Eq. 2 on the raw samples (rigid) or on q's curve resampled at d_s·s (scaling).
-  bool quick_test(std::size_t i, std::size_t j, const Hypothesis& h) const {
-    const double tol = eps_ * h.scale_;
-    const double tol2 = tol * tol;  // squared distances: no square roots in the hottest test
-    auto far = [tol2](Point a, Point b) {
-      const double dx = a[Geom::X] - b[Geom::X], dy = a[Geom::Y] - b[Geom::Y];
-      return dx * dx + dy * dy >= tol2;
-    };
-    int tested = 0;
-    if (h.scale_ == 1.0) {
-      for (int k = -half_; k <= half_; ++k) {
-        if (k == 0) continue;
-        const long a = s_.neighbour(i, k), b = s_.neighbour(j, h.direction_ * k);
-        if (a < 0 || b < 0) continue;
-        ++tested;
-        if (far(apply(h, i, j, s_.point(a)), s_.point(b))) return false;
-      }
-      return tested >= needed(i);
-    }
-    std::array<double, 64> off{};
-    std::array<long, 64> idx{};
-    if (!offsets(i, off, idx)) return false;
-    for (int k = -half_; k <= half_; ++k) {
-      const long a = idx[std::size_t(k + half_)];
-      if (k == 0 || a < 0) continue;
-      Point q;
-      if (!s_.point_along(j, h.direction_ * h.scale_ * off[std::size_t(k + half_)], q)) continue;
-      ++tested;
-      if (far(apply(h, i, j, s_.point(a)), q)) return false;
-    }
-    return tested >= needed(i);
-  }
-
-  /// Least-squares transform of the neighbourhood with the best sub-sample phase on q's curve:
-  /// samples of congruent curves are offset by up to d_s/2, which would otherwise tilt T.
-  bool refine(std::uint32_t i, std::uint32_t j, const Hypothesis& h, Match& m) const {
-    std::array<double, 64> off{};
-    std::array<long, 64> idx{};
-    if (!offsets(i, off, idx)) return false;
-    // Fixed buffers: refine runs for every pair that passes the quick test.
-    std::array<Point, 64> from, f, to;
-    std::array<double, 64> along;
-    std::size_t count = 0;
-    for (int k = -half_; k <= half_; ++k) {
-      const long a = idx[std::size_t(k + half_)];
-      if (a < 0) continue;
-      from[count] = s_.point(a);
-      along[count++] = h.direction_ * h.scale_ * off[std::size_t(k + half_)];
-    }
-    const bool with_scale = h.scale_ != 1.0;
-    const double step = s_.spacing_ * h.scale_;
-    std::array<Samples::Along, 64> along_j;  // per neighbour: its phases often share a piece
-    for (std::size_t k = 0; k < count; ++k) along_j[k] = Samples::Along(s_, j);
-    auto evaluate = [&](double phase, TransformFit& fit) {
-      std::size_t used = 0;
-      for (std::size_t k = 0; k < count; ++k) {
-        Point q;
-        if (!along_j[k].at(along[k] + phase, q)) continue;
-        f[used] = from[k];
-        to[used++] = q;
-      }
-      if (int(used) < needed(i) + 1) return false;
-      fit = fit_similarity({f.data(), used}, {to.data(), used}, h.mirrored_, with_scale);
-      return fit.ok_;
-    };
-    // The phase: the three at −½, 0 and ½ spacing, then the vertex of the parabola through their
-    // squared errors (the targets move linearly with the phase, so the least-squares error is
-    // close to quadratic in it), within ±¾. Where that parabola does not open upwards or a
-    // phase fails, the quarter phases next to the best of the three are tried instead.
-    constexpr std::array<double, 3> kCoarse = {-0.5, 0.0, 0.5};
-    std::array<double, 3> sq;
-    TransformFit best;
-    bool found = false;
-    auto consider = [&](const TransformFit& fit) {
-      if (!found || fit.rms_ < best.rms_) best = fit;
-      found = true;
-    };
-    int best_k = -1;
-    for (int k = 0; k < 3; ++k) {
-      TransformFit fit;
-      sq[std::size_t(k)] = -1.0;
-      if (!evaluate(kCoarse[std::size_t(k)] * step, fit)) continue;
-      sq[std::size_t(k)] = fit.rms_ * fit.rms_;
-      if (!found || fit.rms_ < best.rms_) best_k = k;
-      consider(fit);
-    }
-    if (!found) return false;
-    const double denom = sq[0] - 2 * sq[1] + sq[2];
-    if (sq[0] >= 0 && sq[1] >= 0 && sq[2] >= 0 && denom > 0) {
-      const double vertex = std::clamp(0.25 * (sq[0] - sq[2]) / denom, -0.75, 0.75);
-      TransformFit fit;
-      if (evaluate(vertex * step, fit)) consider(fit);
-    } else {
-      for (double phase : {kCoarse[std::size_t(best_k)] - 0.25, kCoarse[std::size_t(best_k)] + 0.25}) {
-        TransformFit fit;
-        if (evaluate(phase * step, fit)) consider(fit);
-      }
-    }
-    if (best.max_error_ >= eps_ * h.scale_) return false;
-    m.i_ = i;
-    m.j_ = j;
-    m.transform_ = best.transform_;
-    m.scale_ = with_scale ? best.scale_ : 1.0;
-    m.reversed_ = h.direction_ < 0;
-    m.corner_ = corner_[i] != 0;
-    return classify(m, h.mirrored_, with_scale, eps_, o_);
-  }
 };
 
 }  // namespace

@@ -353,6 +353,7 @@ Samples::Along::Along(const Samples& samples, std::size_t i, std::size_t from) :
   length_ = run.length_;
   last_ = samples.arclen_[run.end_ - 1];
   origin_ = samples.arclen_[i];
+  slack_ = std::max(1e-9 * length_, kOpenEndSlack * samples.spacing_);
   cursor_ = from;
   s0_ = 1.0;
   s1_ = 0.0;
