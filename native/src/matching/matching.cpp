@@ -254,6 +254,7 @@ class Matcher {
     std::vector<char> cut(chunks, 0);
     parallel_for_chunks(sources.size(), kChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
       std::vector<Match>& out = found[c];
+      out.reserve((end - begin) * std::size_t(candidates_) * 2);  // as in test(): no copies into fresh pages
       for (std::size_t k = begin; k < end && out.size() < cap; ++k) {
         if ((k - begin) % kDeadlineStride == 0 && o_.deadline_.expired()) return;
         const std::uint32_t i = sources[k];
