@@ -158,6 +158,12 @@ std::vector<Candidate> Detector::cluster(SymmetryType type) const {
     owner.push_back(m);
     flipped.push_back(flip);
   };
+  // Room for every match of the space and its seam twins (at most two, in up to 4 dimensions):
+  // growing by doubling copied the points into fresh pages; pages never written are never touched.
+  const auto of_type = std::size_t(std::count_if(matches_.begin(), matches_.end(), [type](const Match& m) { return m.type_ == type; }));
+  pts.reserve(3 * 4 * of_type);
+  owner.reserve(3 * of_type);
+  flipped.reserve(3 * of_type);
   for (std::size_t m = 0; m < matches_.size(); ++m) {
     const Match& match = matches_[m];
     if (match.type_ != type) continue;
