@@ -229,16 +229,22 @@ class Matcher {
     return out;
   }
 
+  /// Where in `tested` source i's outcomes lie: its twin's on a copy, its own otherwise; −1 when
+  /// that sample was not tested (a twin that is no usable sample).
+  static long tested_entry(std::uint32_t i, long twin, const std::vector<std::uint32_t>& tested) {
+    const auto from = std::uint32_t(twin >= 0 ? twin : long(i));
+    const auto it = std::lower_bound(tested.begin(), tested.end(), from);
+    return it == tested.end() || *it != from ? -1 : long(it - tested.begin());
+  }
+
   /// The matches carried() gives: each source's, or its twin's, tested count.
   double predicted_matches(const std::vector<std::uint32_t>& sources, const std::vector<std::uint32_t>& tested,
                            const Outcomes& o) const {
     double total = 0.0;
     for (std::uint32_t i : sources) {
-      const long twin = copies_.twin(s_, i);
-      const auto from = std::uint32_t(twin >= 0 ? twin : long(i));
-      const auto it = std::lower_bound(tested.begin(), tested.end(), from);
-      if (it == tested.end() || *it != from) continue;
-      const auto& at = o.at_[std::size_t(it - tested.begin())];
+      const long t = tested_entry(i, copies_.twin(s_, i), tested);
+      if (t < 0) continue;
+      const auto& at = o.at_[std::size_t(t)];
       total += double(at[1] - at[0]);
     }
     return total;
@@ -259,13 +265,12 @@ class Matcher {
         if ((k - begin) % kDeadlineStride == 0 && o_.deadline_.expired()) return;
         const std::uint32_t i = sources[k];
         const long twin = copies_.twin(s_, i);
-        const auto from = std::uint32_t(twin >= 0 ? twin : long(i));
-        const auto it = std::lower_bound(tested.begin(), tested.end(), from);
-        if (it == tested.end() || *it != from) {
+        const long entry = tested_entry(i, twin, tested);
+        if (entry < 0) {
           match_source(i, out, nullptr, nullptr);
           continue;
         }
-        const std::size_t t = std::size_t(it - tested.begin());
+        const auto t = std::size_t(entry);
         const std::vector<Match>& kept = o.kept_[t / kChunk];
         const auto& at = o.at_[t];
         const std::size_t kept_end = std::min(at[1], kept.size());
