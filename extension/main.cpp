@@ -3,6 +3,7 @@
 #include <new>
 
 #include "cli.h"
+#include "heap.h"
 
 namespace {
 
@@ -12,6 +13,7 @@ constexpr int kExitOutOfMemory = 1;
 }  // namespace
 
 int main(int argc, char** argv) {
+  vecsym::prepare_heap();
   // Never die of std::bad_alloc: one line (written without allocating), nothing on stdout (the
   // commands print only after they succeed), exit 1.
   try {

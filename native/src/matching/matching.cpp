@@ -35,8 +35,14 @@ double uniform01(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53;
 
 class Matcher {
  public:
-  /// Sources matched per task.
+  /// Sources matched per task: a list of n sources is cut into about kTasks chunks of
+  /// kMinChunk to kChunk sources (chunk_size), so that a small drawing (the wreath's 93 tested
+  /// and 993 matched sources) keeps both cores busy and a large one hands out few tasks. The
+  /// chunks depend on n alone, never on the number of threads.
   static constexpr std::size_t kChunk = 256;
+  static constexpr std::size_t kMinChunk = 8;
+  static constexpr std::size_t kTasks = 32;
+  static std::size_t chunk_size(std::size_t n) { return std::clamp((n + kTasks - 1) / kTasks, kMinChunk, kChunk); }
   /// Sources matched between two looks at the deadline.
   static constexpr std::size_t kDeadlineStride = 32;
   /// Under a match budget: chunks of sources matched first, spread evenly, to predict the count
@@ -124,10 +130,11 @@ class Matcher {
   /// fraction of the scene size.
   static constexpr double kCopyTolerance = 1e-5;
 
-  /// match_source() of a list of samples, chunk by chunk (kChunk of the list each): each chunk's
+  /// match_source() of a list of samples, chunk by chunk (chunk_ of the list each): each chunk's
   /// matches in list order; with copies, also the rigid matches that no space took (side_: a
   /// copy's map may fall in one, run_copies.h) and where each listed sample's matches lie.
   struct Outcomes {
+    std::size_t chunk_ = kChunk;  ///< listed samples per chunk (chunk_size)
     std::vector<std::vector<Match>> kept_, side_;
     std::vector<std::vector<std::uint64_t>> tried_;  ///< tried_key() of each pair tested, sorted per sample
     /// Per listed sample: its kept, side and tried ranges (begin, end each).
@@ -168,8 +175,9 @@ class Matcher {
   Outcomes test(const std::vector<std::uint32_t>& list, int threads, bool with_side) {
     // Matched in chunks whose results are concatenated in order: the same matches on any
     // number of threads.
-    const std::size_t chunks = chunk_count(list.size(), kChunk);
     Outcomes out;
+    out.chunk_ = chunk_size(list.size());
+    const std::size_t chunks = chunk_count(list.size(), out.chunk_);
     out.kept_.resize(chunks);
     out.side_.resize(chunks);
     out.tried_.resize(chunks);
@@ -177,7 +185,7 @@ class Matcher {
     std::vector<char> done(chunks, 0), cut(chunks, 0);
     if (o_.max_matches_ > 0) plan_budget(list, out, done, threads);
     const std::size_t cap = chunk_cap(chunks);
-    parallel_for_chunks(list.size(), kChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+    parallel_for_chunks(list.size(), out.chunk_, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
       if (done[c]) return;
       // Room for every candidate of every source: growing by doubling copied each chunk's
       // matches several times into fresh pages (a tenth of matching); pages never written are
@@ -255,10 +263,11 @@ class Matcher {
   std::vector<std::vector<Match>> carried(const std::vector<std::uint32_t>& sources,
                                           const std::vector<std::uint32_t>& tested, const Outcomes& o,
                                           int threads) const {
-    const std::size_t chunks = chunk_count(sources.size(), kChunk), cap = chunk_cap(chunks);
+    const std::size_t chunk = chunk_size(sources.size());
+    const std::size_t chunks = chunk_count(sources.size(), chunk), cap = chunk_cap(chunks);
     std::vector<std::vector<Match>> found(chunks);
     std::vector<char> cut(chunks, 0);
-    parallel_for_chunks(sources.size(), kChunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+    parallel_for_chunks(sources.size(), chunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
       std::vector<Match>& out = found[c];
       out.reserve((end - begin) * std::size_t(candidates_) * 2);  // as in test(): no copies into fresh pages
       for (std::size_t k = begin; k < end && out.size() < cap; ++k) {
@@ -271,7 +280,7 @@ class Matcher {
           continue;
         }
         const auto t = std::size_t(entry);
-        const std::vector<Match>& kept = o.kept_[t / kChunk];
+        const std::vector<Match>& kept = o.kept_[t / o.chunk_];
         const auto& at = o.at_[t];
         const std::size_t kept_end = std::min(at[1], kept.size());
         if (twin < 0) {
@@ -294,7 +303,7 @@ class Matcher {
   /// is tested. The copy's own sample is its original's identity: (b, a) unmirrored is (a, b)
   /// inverted, (b, b) mirrored is (a, b) mirrored moved.
   void carry_source(std::uint32_t b, std::uint32_t a, const Outcomes& o, std::size_t t, std::vector<Match>& out) const {
-    const std::size_t c = t / kChunk;
+    const std::size_t c = t / o.chunk_;
     const auto& at = o.at_[t];
     const auto tried_begin = o.tried_[c].begin() + long(at[4]), tried_end = o.tried_[c].begin() + long(at[5]);
     auto tried = [&](List list, std::uint32_t j) { return std::binary_search(tried_begin, tried_end, tried_key(list, j)); };
@@ -367,12 +376,12 @@ class Matcher {
     for (std::size_t p = 0; p < kPilotChunks; ++p) pilot.push_back(stride / 2 + p * stride);
     parallel_for(pilot.size(), threads, [&](std::size_t p) {
       const std::size_t c = pilot[p];
-      for (std::size_t k = c * kChunk; k < std::min(list.size(), (c + 1) * kChunk); ++k) match_listed(list, k, c, out);
+      for (std::size_t k = c * out.chunk_; k < std::min(list.size(), (c + 1) * out.chunk_); ++k) match_listed(list, k, c, out);
     });
     std::size_t pilot_matches = 0, pilot_sources = 0;
     for (std::size_t c : pilot) {
       pilot_matches += out.kept_[c].size();
-      pilot_sources += std::min(list.size(), (c + 1) * kChunk) - c * kChunk;
+      pilot_sources += std::min(list.size(), (c + 1) * out.chunk_) - c * out.chunk_;
     }
     const double predicted = double(pilot_matches) * double(list.size()) / double(std::max<std::size_t>(1, pilot_sources));
     if (predicted <= double(o_.max_matches_)) {

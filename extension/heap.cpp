@@ -1,0 +1,41 @@
+// prepare_heap(): glibc's allocator for a short run that allocates much (heap.h).
+#include "heap.h"
+
+#include <cstdint>
+#include <cstdlib>  // before the test: defines __GLIBC__
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
+namespace vecsym {
+
+void prepare_heap(const HeapOptions& options) {
+#if defined(__GLIBC__)
+  const std::size_t reserve = std::size_t(options.reserve_mb_) << 20;
+  // Above the heap's own reserve no block is mapped apart (each such block was faulted in page
+  // by page and unmapped when freed), and nothing is trimmed.
+  mallopt(M_MMAP_THRESHOLD, int(2 * reserve));
+  mallopt(M_TRIM_THRESHOLD, int(4 * reserve));
+  mallopt(M_TOP_PAD, int(reserve));
+  mallopt(M_ARENA_MAX, 1);
+  if (!options.huge_pages_) return;
+  // Growing the heap by `reserve` now (a block taken and given back: volatile, so that the
+  // pair is not elided) puts the room to be marked between the first block and the break.
+  void* volatile first = std::malloc(1);
+  void* volatile room = std::malloc(reserve / 2);
+  const auto begin = reinterpret_cast<std::uintptr_t>(first);
+  const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
+  std::free(room);
+  std::free(first);
+  constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
+  const std::uintptr_t from = (begin + kHugePage - 1) & ~(kHugePage - 1);
+  if (first && end > from) madvise(reinterpret_cast<void*>(from), end - from, MADV_HUGEPAGE);
+#else
+  (void)options;
+#endif
+}
+
+}  // namespace vecsym
