@@ -32,7 +32,10 @@ void prepare_heap(const HeapOptions& options) {
   std::free(first);
   constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
   const std::uintptr_t from = (begin + kHugePage - 1) & ~(kHugePage - 1);
-  if (first && end > from) madvise(reinterpret_cast<void*>(from), end - from, MADV_HUGEPAGE);
+  // Only the room just taken: an allocator that does not use the break (a sanitizer's, or
+  // valgrind's) leaves its blocks far from it, and nothing is marked.
+  if (first && end > from && end - from <= 2 * reserve)
+    madvise(reinterpret_cast<void*>(from), end - from, MADV_HUGEPAGE);
 #else
   (void)options;
 #endif
