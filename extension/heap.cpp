@@ -15,9 +15,12 @@ namespace vecsym {
 void prepare_heap(const HeapOptions& options) {
 #if defined(__GLIBC__)
   const std::size_t reserve = std::size_t(options.reserve_mb_) << 20;
-  // Above the heap's own reserve no block is mapped apart (each such block was faulted in page
-  // by page and unmapped when freed), and nothing is trimmed.
-  mallopt(M_MMAP_THRESHOLD, int(2 * reserve));
+  // Blocks below a quarter of the reserve come from the heap (each block mapped apart was
+  // faulted in page by page and unmapped when freed); larger ones are still mapped apart, so
+  // that their address space goes back when they are freed (a limit on it, RLIMIT_AS, is a
+  // limit on the heap's growth too). Nothing is trimmed.
+  const std::size_t mapped = reserve / 4;
+  mallopt(M_MMAP_THRESHOLD, int(mapped));
   mallopt(M_TRIM_THRESHOLD, int(4 * reserve));
   mallopt(M_TOP_PAD, int(reserve));
   mallopt(M_ARENA_MAX, 1);
@@ -25,7 +28,7 @@ void prepare_heap(const HeapOptions& options) {
   // Growing the heap by `reserve` now (a block taken and given back: volatile, so that the
   // pair is not elided) puts the room to be marked between the first block and the break.
   void* volatile first = std::malloc(1);
-  void* volatile room = std::malloc(reserve / 2);
+  void* volatile room = std::malloc(mapped / 2);
   const auto begin = reinterpret_cast<std::uintptr_t>(first);
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
   std::free(room);

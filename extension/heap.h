@@ -15,9 +15,10 @@ struct HeapOptions {
 };
 
 /// Sets up glibc's allocator for one detection (a process that allocates, frees and exits):
-/// - blocks of any size come from the one heap, which grows reserve_mb_ at a time, is never
-///   given back before exit and is shared by all threads (one arena), so that memory freed by
-///   one stage or thread is reused by the next instead of being mapped again;
+/// - blocks below a quarter of reserve_mb_ come from the one heap, which grows reserve_mb_ at
+///   a time, is not trimmed before exit and is shared by all threads (one arena), so that
+///   memory freed by one stage or thread is reused by the next instead of being mapped again;
+///   larger blocks are mapped apart, as before, and give their address space back when freed;
 /// - the first reserve_mb_ are marked for transparent huge pages (madvise, the kernel's
 ///   "madvise" mode).
 /// On a virtual machine whose page faults cost ~20 µs, the wreath's run touched ~5,000 fresh

@@ -1,5 +1,5 @@
 // The process heap (extension/heap.h): prepare_heap() takes its reserve at once, gives nothing
-// back when a large block is freed, and serves every block size from the heap.
+// back when a large block is freed, and serves blocks up to a quarter of it from the heap.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -30,9 +30,9 @@ TEST_CASE("prepare_heap takes its reserve at once and keeps it") {
   // A block larger than the default mmap threshold (128 KiB) comes from the heap, not from a
   // mapping of its own, and the heap keeps its room once it is freed (no trim).
   const std::size_t mapped_before = mallinfo2().hblkhd;
-  void* big = std::malloc(8u << 20);
+  void* big = std::malloc(4u << 20);  // below a quarter of the reserve
   REQUIRE(big);
-  std::memset(big, 1, 8u << 20);
+  std::memset(big, 1, 4u << 20);
   CHECK(mallinfo2().hblkhd == mapped_before);
   const std::size_t arena = mallinfo2().arena;
   std::free(big);

@@ -40,8 +40,11 @@ constexpr double kLengthTolerance = 0.15;
 constexpr double kScaledClass = 0.02;
 /// Iterations of the closest-point refit of a correspondence.
 constexpr int kRefitRounds = 3;
-/// Factor on a mirrored correspondence's misfit when ranked against rigid ones.
+/// Factor on a mirrored correspondence's misfit when ranked against rigid ones, and a floor
+/// added to it, a share of the tolerance: between exact copies of a symmetric motif both fit to
+/// rounding, where a factor alone leaves the order to the last digits.
 constexpr double kMirrorBias = 1.5;
+constexpr double kMirrorFloor = 1e-6;
 /// Failed growths tried from one sample at most (later matches of it are skipped).
 constexpr int kMaxAttempts = 4;
 /// Failed growths onto one element at most: later ones onto it are skipped (a star drawn as clones
@@ -529,7 +532,7 @@ class ElementFinder {
       for (std::size_t k = begin; k < end; ++k) {
         const Link& l = links_[k];
         auto [t, cost] = refit(l);
-        ranked[k] = {cost * (is_mirrored(t) ? kMirrorBias : 1.0), {l.a_, l.b_, t}};
+        ranked[k] = {is_mirrored(t) ? cost * kMirrorBias + kMirrorFloor * tol_ : cost, {l.a_, l.b_, t}};
       }
     });
     std::stable_sort(ranked.begin(), ranked.end(),

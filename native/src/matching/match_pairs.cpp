@@ -19,28 +19,41 @@ PairTest::PairTest(const Samples& samples, const MatchOptions& options, const st
 
 /// Straight-line art has no curvature ratio: a scaled corner is recognised by the ratio of the
 /// edges on both sides (arc length to the previous and next corner), which must agree.
-void PairTest::try_corner_scaling(std::uint32_t i, std::uint32_t j, std::vector<Match>& out) const {
+double PairTest::corner_scale(std::uint32_t i, std::uint32_t j) const {
   const double phi = feature_angle_[j] - feature_angle_[i];
   const Point ti = -Geom::rot90(s_.normal(i)), tj = -Geom::rot90(s_.normal(j));
   const bool forward = Geom::dot(ti * Geom::Rotate(phi), tj) >= 0;
   const double next_i = edge_[i].second, prev_i = edge_[i].first;
   const double next_j = forward ? edge_[j].second : edge_[j].first;
   const double prev_j = forward ? edge_[j].first : edge_[j].second;
-  if (!(next_i > 0) || !(prev_i > 0) || !(next_j > 0) || !(prev_j > 0)) return;
+  if (!(next_i > 0) || !(prev_i > 0) || !(next_j > 0) || !(prev_j > 0)) return 0.0;
   const double s1 = next_j / next_i, s2 = prev_j / prev_i;
-  if (std::abs(s1 / s2 - 1) > o_.signature_tolerance_ * 0.5) return;
+  if (std::abs(s1 / s2 - 1) > o_.signature_tolerance_ * 0.5) return 0.0;
   const double scale = std::sqrt(s1 * s2);
-  if (scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_) try_pair(i, j, scale, out);
+  return scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_ ? scale : 0.0;
+}
+
+void PairTest::try_corner_scaling(std::uint32_t i, std::uint32_t j, std::vector<Match>& out) const {
+  if (const double scale = corner_scale(i, j); scale > 0) try_pair(i, j, scale, out);
+}
+
+void PairTest::try_pair(std::uint32_t i, std::uint32_t j, double scale, std::vector<Match>& out) const {
+  std::array<Refined, 2> found;
+  const int n = refined(i, j, scale, found);
+  for (int k = 0; k < n; ++k)
+    if (classify(found[std::size_t(k)].match_, found[std::size_t(k)].mirrored_, found[std::size_t(k)].scaled_, eps_, o_))
+      out.push_back(found[std::size_t(k)].match_);
 }
 
 /// Rigid (or similarity with `scale`) and mirrored hypotheses aligning the feature directions.
-void PairTest::try_pair(std::uint32_t i, std::uint32_t j, double scale, std::vector<Match>& out,
-                        std::vector<Match>* side) const {
+int PairTest::refined(std::uint32_t i, std::uint32_t j, double scale, std::array<Refined, 2>& out,
+                      bool identity) const {
   const double bi = feature_angle_[i], bj = feature_angle_[j];
   const Point ti = -Geom::rot90(s_.normal(i)), tj = -Geom::rot90(s_.normal(j));
   const bool rigid = scale == 1.0;
+  int count = 0;
   for (int mirrored = 0; mirrored < 2; ++mirrored) {
-    if (!mirrored && i == j) continue;  // identity
+    if (!mirrored && i == j && !identity) continue;
     if (mirrored && (!rigid || !o_.reflection_)) continue;
     if (!mirrored && rigid && !o_.rotation_ && !o_.translation_) continue;
     Hypothesis h;
@@ -59,13 +72,13 @@ void PairTest::try_pair(std::uint32_t i, std::uint32_t j, double scale, std::vec
                    h.m_[2] * ti[Geom::X] + h.m_[3] * ti[Geom::Y]);
     h.direction_ = Geom::dot(mt, tj) >= 0 ? 1 : -1;
     if (!quick_test(i, j, h)) continue;
-    Match m;
-    if (!refine(i, j, h, m)) continue;
-    if (classify(m, h.mirrored_, !rigid, eps_, o_))
-      out.push_back(m);
-    else if (side && rigid)
-      side->push_back(m);
+    Refined& r = out[std::size_t(count)];
+    if (!refine(i, j, h, r.match_)) continue;
+    r.mirrored_ = mirrored;
+    r.scaled_ = !rigid;
+    ++count;
   }
+  return count;
 }
 
 Point PairTest::apply(const Hypothesis& h, std::size_t i, std::size_t j, Point x) const {

@@ -20,6 +20,13 @@ struct Hypothesis {
   int direction_ = 1;  ///< +1: neighbour i+k ↔ j+k; −1: i+k ↔ j−k
 };
 
+/// A hypothesis of one pair that passed the neighbourhood test, refined, not yet classified.
+struct Refined {
+  Match match_;
+  bool mirrored_ = false;
+  bool scaled_ = false;  ///< a similarity hypothesis (scale ≠ 1)
+};
+
 class PairTest {
  public:
   /// The per-sample features it reads belong to the caller and are filled before the first
@@ -29,14 +36,21 @@ class PairTest {
            const std::vector<double>& feature_angle, const std::vector<std::pair<double, double>>& edge);
 
   /// Rigid (or similarity with `scale`) and mirrored hypotheses aligning the feature directions;
-  /// each classified match goes to `out`, and a rigid one that no space took to `side` when
-  /// given.
-  void try_pair(std::uint32_t i, std::uint32_t j, double scale, std::vector<Match>& out,
-                std::vector<Match>* side = nullptr) const;
+  /// each classified match goes to `out`.
+  void try_pair(std::uint32_t i, std::uint32_t j, double scale, std::vector<Match>& out) const;
 
   /// Straight-line art has no curvature ratio: a scaled corner is recognised by the ratio of the
   /// edges on both sides (arc length to the previous and next corner), which must agree.
   void try_corner_scaling(std::uint32_t i, std::uint32_t j, std::vector<Match>& out) const;
+
+  /// The hypotheses of try_pair() that pass the test, refined, in its order and not classified
+  /// (at most two); with `identity`, also the rigid one of a sample onto itself, which try_pair
+  /// leaves out: the pair of originals that two copies of one sample repeat (matching.cpp).
+  int refined(std::uint32_t i, std::uint32_t j, double scale, std::array<Refined, 2>& out,
+              bool identity = false) const;
+
+  /// The scale try_corner_scaling() tests the pair at, or 0 when it tests none.
+  double corner_scale(std::uint32_t i, std::uint32_t j) const;
 
  private:
   Point apply(const Hypothesis& h, std::size_t i, std::size_t j, Point x) const;

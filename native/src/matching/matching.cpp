@@ -106,42 +106,25 @@ class Matcher {
   std::vector<Match> run(int threads) {
     prepare();
     const std::vector<std::uint32_t> sources = this->sources();
-    if (!copies_.any()) return concatenated(test(sources, threads, false).kept_);
-    const std::vector<std::uint32_t> tested = tested_for(sources);
-    Outcomes outcomes = test(tested, threads, true);
-    // Under a match budget: the copies' matches are about their originals' in number, so the
-    // outcomes predict the total without a pilot; over the budget, fewer candidates are
-    // examined (as plan_budget does) and the originals are tested again with them.
-    if (o_.max_matches_ > 0) {
-      const double predicted = predicted_matches(sources, tested, outcomes);
-      if (predicted > double(o_.max_matches_)) {
-        candidates_ = std::max(1, int(double(candidates_) * double(o_.max_matches_) / predicted));
-        pool_ = std::size_t(candidates_) * std::size_t(std::max(1, o_.candidate_pool_));
-        earlier_ = nullptr;
-        if (o_.degraded_) o_.degraded_->candidates_ = candidates_;
-        outcomes = test(tested, threads, true);
-      }
+    if (!copies_.any()) return concatenated(test(sources, threads));
+    Originals tested = test_originals(sources, threads);
+    // Under a match budget: the pairs of originals tested tell how many matches the sources
+    // take; over the budget, fewer candidates are examined (as plan_budget does) and the
+    // originals are tested again for them.
+    if (o_.max_matches_ > 0 && tested.predicted_ > double(o_.max_matches_)) {
+      candidates_ = std::max(1, int(double(candidates_) * double(o_.max_matches_) / tested.predicted_));
+      pool_ = std::size_t(candidates_) * std::size_t(std::max(1, o_.candidate_pool_));
+      earlier_ = nullptr;
+      if (o_.degraded_) o_.degraded_->candidates_ = candidates_;
+      tested = test_originals(sources, threads);
     }
-    return concatenated(carried(sources, tested, outcomes, threads));
+    return concatenated(moved(sources, tested, threads));
   }
 
  private:
   /// Positions and arc lengths of a copy (run_copies.h) agree with its original's within this
   /// fraction of the scene size.
   static constexpr double kCopyTolerance = 1e-5;
-
-  /// match_source() of a list of samples, chunk by chunk (chunk_ of the list each): each chunk's
-  /// matches in list order; with copies, also the rigid matches that no space took (side_: a
-  /// copy's map may fall in one, run_copies.h) and where each listed sample's matches lie.
-  struct Outcomes {
-    std::size_t chunk_ = kChunk;  ///< listed samples per chunk (chunk_size)
-    std::vector<std::vector<Match>> kept_, side_;
-    std::vector<std::vector<std::uint64_t>> tried_;  ///< tried_key() of each pair tested, sorted per sample
-    /// Per listed sample: its kept, side and tried ranges (begin, end each).
-    std::vector<std::array<std::size_t, 6>> at_;
-  };
-
-  static std::uint64_t tried_key(int list, std::uint32_t j) { return std::uint64_t(list) << 32 | j; }
 
   /// Under a match budget no chunk keeps more than twice its even share, so that the matches
   /// stay within twice the budget whatever the pilot missed.
@@ -150,53 +133,28 @@ class Matcher {
                                : SIZE_MAX;
   }
 
-  /// Matches list[k] into chunk c of `out`.
-  void match_listed(const std::vector<std::uint32_t>& list, std::size_t k, std::size_t c, Outcomes& out) const {
-    const std::uint32_t i = list[k];
-    if (out.at_.empty()) {
-      match_source(i, out.kept_[c], nullptr, nullptr);
-      return;
-    }
-    std::vector<std::uint64_t>& tried = out.tried_[c];
-    std::array<std::size_t, 6>& at = out.at_[k];
-    at[0] = out.kept_[c].size();
-    at[2] = out.side_[c].size();
-    at[4] = tried.size();
-    if (copies_.copied_[s_.run_[i]])
-      match_source(i, out.kept_[c], &out.side_[c], &tried);
-    else
-      match_source(i, out.kept_[c], nullptr, nullptr);
-    at[1] = out.kept_[c].size();
-    at[3] = out.side_[c].size();
-    at[5] = tried.size();
-    std::sort(tried.begin() + long(at[4]), tried.end());
-  }
-
-  Outcomes test(const std::vector<std::uint32_t>& list, int threads, bool with_side) {
+  /// match_source() of every source, chunk by chunk (chunk_size() of them each): each chunk's
+  /// matches in source order.
+  std::vector<std::vector<Match>> test(const std::vector<std::uint32_t>& list, int threads) {
     // Matched in chunks whose results are concatenated in order: the same matches on any
     // number of threads.
-    Outcomes out;
-    out.chunk_ = chunk_size(list.size());
-    const std::size_t chunks = chunk_count(list.size(), out.chunk_);
-    out.kept_.resize(chunks);
-    out.side_.resize(chunks);
-    out.tried_.resize(chunks);
-    if (with_side) out.at_.assign(list.size(), {0, 0, 0, 0, 0, 0});
+    const std::size_t chunk = chunk_size(list.size()), chunks = chunk_count(list.size(), chunk);
+    std::vector<std::vector<Match>> out(chunks);
     std::vector<char> done(chunks, 0), cut(chunks, 0);
-    if (o_.max_matches_ > 0) plan_budget(list, out, done, threads);
+    if (o_.max_matches_ > 0) plan_budget(list, chunk, out, done, threads);
     const std::size_t cap = chunk_cap(chunks);
-    parallel_for_chunks(list.size(), out.chunk_, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+    parallel_for_chunks(list.size(), chunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
       if (done[c]) return;
       // Room for every candidate of every source: growing by doubling copied each chunk's
       // matches several times into fresh pages (a tenth of matching); pages never written are
       // never touched, so the peak RSS does not grow.
-      out.kept_[c].reserve((end - begin) * std::size_t(candidates_) * 2);
+      out[c].reserve(std::min(cap, (end - begin) * std::size_t(candidates_) * 2));  // a budget bounds it
       for (std::size_t k = begin; k < end; ++k) {
         // Out of time: the sources not yet matched are left out (the pipeline names the stage).
         if ((k - begin) % kDeadlineStride == 0 && o_.deadline_.expired()) return;
-        match_listed(list, k, c, out);
-        if (out.kept_[c].size() >= cap) {
-          out.kept_[c].resize(cap);
+        match_source(list[k], out[c]);
+        if (out[c].size() >= cap) {
+          out[c].resize(cap);
           cut[c] = 1;
           return;
         }
@@ -218,76 +176,196 @@ class Matcher {
     return out;
   }
 
-  /// What is tested when runs repeat others: the sources off copies, and every usable sample of
-  /// a run that is copied (a copy's source may sit where its original's does not), in order.
-  std::vector<std::uint32_t> tested_for(const std::vector<std::uint32_t>& sources) const {
-    std::vector<std::uint32_t> out;
-    std::size_t next = 0;
-    for (std::size_t r = 0; r < s_.runs_.size(); ++r) {
-      const SampleRun& run = s_.runs_[r];
-      const std::size_t first = next;
-      while (next < sources.size() && sources[next] < run.end_) ++next;
-      if (copies_.copied_[r]) {
-        for (std::size_t i = run.begin_; i < run.end_; ++i)
-          if (f_.usable_[i]) out.push_back(std::uint32_t(i));
-      } else if (copies_.original_[r] < 0) {
-        out.insert(out.end(), sources.begin() + long(first), sources.begin() + long(next));
+  /// Copies (run_copies.h): sample i of a run that repeats another is o(i)·P_i, the sample o(i)
+  /// of the original moved by the placement P_i, and every test of a pair (i, j) reads the
+  /// numbers of the pair (o(i), o(j)) moved: its refined transforms are P_i⁻¹·T·P_j. A pair
+  /// with a sample on a run that repeats another or is repeated is tested once as its pair of
+  /// originals, every refined hypothesis kept before classification (a map that no space takes
+  /// between the originals may fall in one once moved: a turn of the leaf onto itself is the
+  /// identity, which no space takes, and between two of its copies the map from one to the
+  /// other); each source's candidates then take, in their order, their pairs' outcomes moved and
+  /// classified. The wreath's 100 leaves and veins are 9 path data: the pairs its 993 sources
+  /// name are about a fifth as many pairs of originals.
+  struct Originals {
+    std::vector<std::uint64_t> keys_;   ///< pair_key() of each pair of originals tested, sorted
+    std::vector<std::size_t> first_;    ///< where each one's outcomes begin in refined_ (one more at the end)
+    std::vector<Refined> refined_;
+    double predicted_ = 0.0;            ///< matches the sources would take (under a budget)
+    /// Per chunk of sources, their candidate lists as named_pairs() read them (per source the
+    /// three lengths, then the lists), when they fit in kListCacheBytes; empty otherwise, and
+    /// moved() reads them again.
+    std::vector<std::vector<std::uint32_t>> lists_;
+  };
+  static constexpr std::size_t kListCacheBytes = std::size_t(64) << 20;
+
+  /// Does sample i lie on a run that repeats another or is repeated?
+  bool in_family(std::uint32_t i) const {
+    const std::size_t r = s_.run_[i];
+    return copies_.original_[r] >= 0 || copies_.copied_[r];
+  }
+  /// o(i): the original's sample that i repeats, i itself on an original.
+  std::uint32_t original_of(std::uint32_t i) const {
+    const long twin = copies_.twin(s_, i);
+    return twin >= 0 ? std::uint32_t(twin) : i;
+  }
+  static std::uint64_t pair_key(int list, std::uint32_t i, std::uint32_t j) {
+    return std::uint64_t(list) << 60 | std::uint64_t(i) << 30 | j;  // samples < 2^30 (max_samples_)
+  }
+
+  /// The pairs of originals that the sources' candidates name, each with how many candidates
+  /// name it, and how many candidates name a pair outside every family (tested as they are).
+  std::vector<std::pair<std::uint64_t, std::size_t>> named_pairs(const std::vector<std::uint32_t>& sources, int threads,
+                                                               std::size_t& direct,
+                                                               std::vector<std::vector<std::uint32_t>>& cache) const {
+    const std::size_t chunk = chunk_size(sources.size()), chunks = chunk_count(sources.size(), chunk);
+    std::vector<std::vector<std::pair<std::uint64_t, std::size_t>>> named(chunks);
+    std::vector<std::size_t> others(chunks, 0);
+    const bool keep = sources.size() * (kLists + kLists * std::size_t(candidates_)) * sizeof(std::uint32_t) <= kListCacheBytes;
+    cache.assign(keep ? chunks : 0, {});
+    parallel_for_chunks(sources.size(), chunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+      std::vector<std::uint64_t> keys;
+      for (std::size_t k = begin; k < end; ++k) {
+        const std::uint32_t i = sources[k], oi = original_of(i);
+        const Lists lists = candidate_lists(i);
+        if (keep) {
+          for (List list : {kByTurn, kByCurvature, kBySlope}) cache[c].push_back(std::uint32_t(lists[list].size()));
+          for (List list : {kByTurn, kByCurvature, kBySlope})
+            cache[c].insert(cache[c].end(), lists[list].begin(), lists[list].end());
+        }
+        for (List list : {kByTurn, kByCurvature, kBySlope})
+          for (std::uint32_t j : lists[list]) {
+            if (in_family(i) || in_family(j)) keys.push_back(pair_key(list, oi, original_of(j)));
+            else ++others[c];
+          }
       }
-    }
+      std::sort(keys.begin(), keys.end());
+      for (std::uint64_t key : keys)
+        if (named[c].empty() || named[c].back().first != key) named[c].push_back({key, 1});
+        else ++named[c].back().second;
+    });
+    std::vector<std::pair<std::uint64_t, std::size_t>> all;
+    for (const auto& n : named) all.insert(all.end(), n.begin(), n.end());
+    std::sort(all.begin(), all.end());
+    std::vector<std::pair<std::uint64_t, std::size_t>> out;
+    for (const auto& [key, count] : all)
+      if (out.empty() || out.back().first != key) out.push_back({key, count});
+      else out.back().second += count;
+    direct = 0;
+    for (std::size_t n : others) direct += n;
     return out;
   }
 
-  /// Where in `tested` source i's outcomes lie: its twin's on a copy, its own otherwise; −1 when
-  /// that sample was not tested (a twin that is no usable sample).
-  static long tested_entry(std::uint32_t i, long twin, const std::vector<std::uint32_t>& tested) {
-    const auto from = std::uint32_t(twin >= 0 ? twin : long(i));
-    const auto it = std::lower_bound(tested.begin(), tested.end(), from);
-    return it == tested.end() || *it != from ? -1 : long(it - tested.begin());
-  }
-
-  /// The matches carried() gives: each source's, or its twin's, tested count.
-  double predicted_matches(const std::vector<std::uint32_t>& sources, const std::vector<std::uint32_t>& tested,
-                           const Outcomes& o) const {
-    double total = 0.0;
-    for (std::uint32_t i : sources) {
-      const long t = tested_entry(i, copies_.twin(s_, i), tested);
-      if (t < 0) continue;
-      const auto& at = o.at_[std::size_t(t)];
-      total += double(at[1] - at[0]);
+  /// The hypotheses of one pair of originals that pass the test, refined, in the order
+  /// test_pair() classifies them.
+  void test_original_pair(std::uint64_t key, std::vector<Refined>& out) const {
+    const auto list = List(key >> 60);
+    const auto i = std::uint32_t(key >> 30 & ((std::uint64_t(1) << 30) - 1)), j = std::uint32_t(key & ((std::uint64_t(1) << 30) - 1));
+    std::array<Refined, 2> found;
+    auto add = [&](int n) { out.insert(out.end(), found.begin(), found.begin() + n); };
+    switch (list) {
+      case kByTurn:
+        add(pairs_.refined(i, j, 1.0, found, true));
+        if (o_.scaling_)
+          if (const double scale = pairs_.corner_scale(i, j); scale > 0) add(pairs_.refined(i, j, scale, found));
+        return;
+      case kByCurvature: add(pairs_.refined(i, j, 1.0, found, true)); return;
+      case kBySlope: {
+        const double scale = std::abs(s_.curvature_[i]) / std::abs(s_.curvature_[j]);
+        if (scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_) add(pairs_.refined(i, j, scale, found));
+        return;
+      }
+      case kLists: return;
     }
-    return total;
   }
 
-  /// The matches of every source, chunk by chunk: a tested source's own, and on a copy its
-  /// original's twin's carried over (carry()); a source whose twin is no usable sample is tested.
-  std::vector<std::vector<Match>> carried(const std::vector<std::uint32_t>& sources,
-                                          const std::vector<std::uint32_t>& tested, const Outcomes& o,
-                                          int threads) const {
+  /// Every pair of originals the sources name, tested once (in chunks of pairs, concatenated in
+  /// order), and the matches predicted: each pair's hypotheses times the candidates naming it,
+  /// and the pairs outside every family at the mean rate of those.
+  Originals test_originals(const std::vector<std::uint32_t>& sources, int threads) const {
+    std::size_t direct = 0;
+    Originals out;
+    const std::vector<std::pair<std::uint64_t, std::size_t>> named = named_pairs(sources, threads, direct, out.lists_);
+    const std::size_t chunk = chunk_size(named.size()), chunks = chunk_count(named.size(), chunk);
+    std::vector<std::vector<Refined>> found(chunks);
+    std::vector<std::vector<std::size_t>> counts(chunks);
+    parallel_for_chunks(named.size(), chunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k) {
+        if ((k - begin) % kDeadlineStride == 0 && o_.deadline_.expired()) return;  // the rest find nothing
+        const std::size_t before = found[c].size();
+        test_original_pair(named[k].first, found[c]);
+        counts[c].push_back(found[c].size() - before);
+      }
+    });
+    double hypotheses = 0.0, naming = 0.0;
+    for (std::size_t c = 0; c < chunks; ++c) {
+      std::size_t at = 0;  // in found[c]; the pairs after a deadline cut were not tested
+      for (std::size_t n = 0; n < counts[c].size(); ++n) {
+        const auto& [key, naming_it] = named[c * chunk + n];
+        out.keys_.push_back(key);
+        out.first_.push_back(out.refined_.size());
+        out.refined_.insert(out.refined_.end(), found[c].begin() + long(at), found[c].begin() + long(at + counts[c][n]));
+        at += counts[c][n];
+        hypotheses += double(counts[c][n]) * double(naming_it);
+        naming += double(naming_it);
+      }
+    }
+    out.first_.push_back(out.refined_.size());
+    out.predicted_ = hypotheses + (naming > 0 ? double(direct) * hypotheses / naming : 0.0);
+    return out;
+  }
+
+  /// The matches of every source, chunk by chunk: a candidate in a family takes its pair of
+  /// originals' outcomes moved and classified; any other is tested (reading an earlier pass).
+  std::vector<std::vector<Match>> moved(const std::vector<std::uint32_t>& sources, const Originals& tested,
+                                        int threads) const {
     const std::size_t chunk = chunk_size(sources.size());
     const std::size_t chunks = chunk_count(sources.size(), chunk), cap = chunk_cap(chunks);
     std::vector<std::vector<Match>> found(chunks);
     std::vector<char> cut(chunks, 0);
     parallel_for_chunks(sources.size(), chunk, threads, [&](std::size_t c, std::size_t begin, std::size_t end) {
+      // Out of time: nothing is reserved either (the pairs tested before the deadline predict
+      // fewer matches than the sources take, and the budget may not have lowered candidates_).
+      if (o_.deadline_.expired()) return;
       std::vector<Match>& out = found[c];
-      out.reserve((end - begin) * std::size_t(candidates_) * 2);  // as in test(): no copies into fresh pages
+      out.reserve(std::min(cap, (end - begin) * std::size_t(candidates_) * 2));  // as in test()
+      std::size_t read = 0;  // in tested.lists_[c]
       for (std::size_t k = begin; k < end && out.size() < cap; ++k) {
         if ((k - begin) % kDeadlineStride == 0 && o_.deadline_.expired()) return;
-        const std::uint32_t i = sources[k];
-        const long twin = copies_.twin(s_, i);
-        const long entry = tested_entry(i, twin, tested);
-        if (entry < 0) {
-          match_source(i, out, nullptr, nullptr);
-          continue;
+        const std::uint32_t i = sources[k], oi = original_of(i);
+        const Affine back = copies_.placement_[s_.run_[i]].inverse();
+        Lists lists;
+        if (tested.lists_.empty()) {
+          lists = candidate_lists(i);
+        } else {
+          const std::vector<std::uint32_t>& cached = tested.lists_[c];
+          std::array<std::size_t, kLists> sizes{};
+          for (List list : {kByTurn, kByCurvature, kBySlope}) sizes[list] = cached[read++];
+          for (List list : {kByTurn, kByCurvature, kBySlope}) {
+            lists[list].assign(cached.begin() + long(read), cached.begin() + long(read + sizes[list]));
+            read += sizes[list];
+          }
         }
-        const auto t = std::size_t(entry);
-        const std::vector<Match>& kept = o.kept_[t / o.chunk_];
-        const auto& at = o.at_[t];
-        const std::size_t kept_end = std::min(at[1], kept.size());
-        if (twin < 0) {
-          out.insert(out.end(), kept.begin() + long(std::min(at[0], kept_end)), kept.begin() + long(kept_end));
-          continue;
-        }
-        carry_source(i, std::uint32_t(twin), o, t, out);
+        const Earlier e = earlier_of(i);
+        for (List list : {kByTurn, kByCurvature, kBySlope})
+          for (std::uint32_t j : lists[list]) {
+            if (!in_family(i) && !in_family(j)) {
+              test_pair(list, i, j, out, &e);
+              continue;
+            }
+            const auto it = std::lower_bound(tested.keys_.begin(), tested.keys_.end(), pair_key(list, oi, original_of(j)));
+            if (it == tested.keys_.end() || *it != pair_key(list, oi, original_of(j))) continue;  // cut by the deadline
+            const auto at = std::size_t(it - tested.keys_.begin());
+            const Affine& place = copies_.placement_[s_.run_[j]];
+            for (std::size_t r = tested.first_[at]; r < tested.first_[at + 1]; ++r) {
+              const Refined& h = tested.refined_[r];
+              if (i == j && !h.mirrored_ && !h.scaled_) continue;  // the identity
+              Match m = h.match_;
+              m.i_ = i;
+              m.j_ = j;
+              m.transform_ = back * m.transform_ * place;
+              if (classify(m, h.mirrored_, h.scaled_, eps_, o_)) out.push_back(m);
+            }
+          }
       }
       if (out.size() > cap) {
         out.resize(cap);
@@ -298,90 +376,21 @@ class Matcher {
     return found;
   }
 
-  /// The matches of copy sample b, whose original's sample `a` was tested (o, at listed index
-  /// t): b's own candidates in order; a pair (b, x) is (a, x) moved, and a pair a did not test
-  /// is tested. The copy's own sample is its original's identity: (b, a) unmirrored is (a, b)
-  /// inverted, (b, b) mirrored is (a, b) mirrored moved.
-  void carry_source(std::uint32_t b, std::uint32_t a, const Outcomes& o, std::size_t t, std::vector<Match>& out) const {
-    const std::size_t c = t / o.chunk_;
-    const auto& at = o.at_[t];
-    const auto tried_begin = o.tried_[c].begin() + long(at[4]), tried_end = o.tried_[c].begin() + long(at[5]);
-    auto tried = [&](List list, std::uint32_t j) { return std::binary_search(tried_begin, tried_end, tried_key(list, j)); };
-    // a's matches, kept and side, by partner and kind: looked up for each of b's candidates.
-    auto kind_key = [](std::uint32_t j, bool mirrored, bool scaled) {
-      return std::uint64_t(j) << 2 | std::uint64_t(mirrored) << 1 | std::uint64_t(scaled);
-    };
-    std::vector<std::pair<std::uint64_t, const Match*>> by_kind;
-    for (int part = 0; part < 2; ++part) {
-      const std::vector<Match>& v = part == 0 ? o.kept_[c] : o.side_[c];
-      const std::size_t end = std::min(at[2 * std::size_t(part) + 1], v.size());
-      for (std::size_t q = at[2 * std::size_t(part)]; q < end; ++q)
-        by_kind.push_back({kind_key(v[q].j_, is_mirrored(v[q].transform_), v[q].scale_ != 1.0), &v[q]});
-    }
-    std::sort(by_kind.begin(), by_kind.end());
-    auto find = [&](std::uint32_t j, bool mirrored, bool scaled) -> const Match* {
-      const std::uint64_t key = kind_key(j, mirrored, scaled);
-      const auto it = std::lower_bound(by_kind.begin(), by_kind.end(), std::make_pair(key, static_cast<const Match*>(nullptr)));
-      return it != by_kind.end() && it->first == key ? it->second : nullptr;
-    };
-    const Affine back = copies_.placement_[s_.run_[b]].inverse();
-    auto emit = [&](const Match* m, bool inverse) {
-      if (!m) return;
-      Match d = *m;
-      d.i_ = b;
-      if (inverse) {
-        d.j_ = a;
-        d.transform_ = m->transform_.inverse();
-      } else {
-        d.transform_ = back * m->transform_;
-      }
-      if (classify(d, is_mirrored(d.transform_), d.scale_ != 1.0, eps_, o_)) out.push_back(d);
-    };
-    const Lists lists = candidate_lists(b);
-    for (List list : {kByTurn, kByCurvature, kBySlope})
-      for (std::uint32_t j : lists[list]) {
-        if (list == kBySlope) {
-          if (!tried(list, j)) {
-            test_pair(list, b, j, out);
-          } else {
-            emit(find(j, false, true), false);
-          }
-          continue;
-        }
-        if (j == b && tried(list, b)) {
-          emit(find(b, true, false), false);
-        } else if (j == a && tried(list, b) && tried(list, a)) {
-          emit(find(b, false, false), true);
-          emit(find(a, true, false), false);
-        } else if (j != a && j != b && tried(list, j)) {
-          emit(find(j, false, false), false);
-          emit(find(j, true, false), false);
-        } else {
-          pairs_.try_pair(b, j, 1.0, out);
-        }
-        if (list == kByTurn && o_.scaling_) {
-          if (j != a && j != b && tried(list, j))
-            emit(find(j, false, true), false);
-          else
-            pairs_.try_corner_scaling(b, j, out);
-        }
-      }
-  }
-
-  void plan_budget(const std::vector<std::uint32_t>& list, Outcomes& out, std::vector<char>& done, int threads) {
-    const std::size_t chunks = out.kept_.size();
+  void plan_budget(const std::vector<std::uint32_t>& list, std::size_t chunk, std::vector<std::vector<Match>>& out,
+                   std::vector<char>& done, int threads) {
+    const std::size_t chunks = out.size();
     if (chunks < kPilotMinChunks) return;
     const std::size_t stride = chunks / kPilotChunks;
     std::vector<std::size_t> pilot;
     for (std::size_t p = 0; p < kPilotChunks; ++p) pilot.push_back(stride / 2 + p * stride);
     parallel_for(pilot.size(), threads, [&](std::size_t p) {
       const std::size_t c = pilot[p];
-      for (std::size_t k = c * out.chunk_; k < std::min(list.size(), (c + 1) * out.chunk_); ++k) match_listed(list, k, c, out);
+      for (std::size_t k = c * chunk; k < std::min(list.size(), (c + 1) * chunk); ++k) match_source(list[k], out[c]);
     });
     std::size_t pilot_matches = 0, pilot_sources = 0;
     for (std::size_t c : pilot) {
-      pilot_matches += out.kept_[c].size();
-      pilot_sources += std::min(list.size(), (c + 1) * out.chunk_) - c * out.chunk_;
+      pilot_matches += out[c].size();
+      pilot_sources += std::min(list.size(), (c + 1) * chunk) - c * chunk;
     }
     const double predicted = double(pilot_matches) * double(list.size()) / double(std::max<std::size_t>(1, pilot_sources));
     if (predicted <= double(o_.max_matches_)) {
@@ -390,11 +399,7 @@ class Matcher {
     }
     candidates_ = std::max(1, int(double(candidates_) * double(o_.max_matches_) / predicted));
     pool_ = std::size_t(candidates_) * std::size_t(std::max(1, o_.candidate_pool_));
-    for (std::size_t c : pilot) {
-      std::vector<Match>().swap(out.kept_[c]);
-      std::vector<Match>().swap(out.side_[c]);
-      std::vector<std::uint64_t>().swap(out.tried_[c]);
-    }
+    for (std::size_t c : pilot) std::vector<Match>().swap(out[c]);
     earlier_ = nullptr;
     if (o_.degraded_) o_.degraded_->candidates_ = candidates_;
   }
@@ -487,33 +492,24 @@ class Matcher {
     return true;
   }
 
-  /// Matches of source i onto its candidates; `side` and `tried`, when given, receive the rigid
-  /// matches that no space took and the pairs tested (Outcomes), and the earlier pass, which
-  /// kept neither, is not read.
-  void match_source(std::uint32_t i, std::vector<Match>& out, std::vector<Match>* side,
-                    std::vector<std::uint64_t>* tried) const {
+  /// Matches of source i onto its candidates, reading the earlier pass where it tested a pair.
+  void match_source(std::uint32_t i, std::vector<Match>& out) const {
     const Lists lists = candidate_lists(i);
-    const Earlier e = side ? Earlier{} : earlier_of(i);
+    const Earlier e = earlier_of(i);
     for (List list : {kByTurn, kByCurvature, kBySlope})
-      for (std::uint32_t j : lists[list]) {
-        if (tried) tried->push_back(tried_key(list, j));
-        test_pair(list, i, j, out, side, &e);
-      }
+      for (std::uint32_t j : lists[list]) test_pair(list, i, j, out, &e);
   }
 
-  /// The hypotheses of pair (i, j) from candidate list `list`; those the earlier pass `e` (when
-  /// given) tested are read from it instead.
-  void test_pair(List list, std::uint32_t i, std::uint32_t j, std::vector<Match>& out,
-                 std::vector<Match>* side = nullptr, const Earlier* e = nullptr) const {
-    const Earlier none;
-    if (!e) e = &none;
+  /// The hypotheses of pair (i, j) from candidate list `list`; those the earlier pass `e` tested
+  /// are read from it instead.
+  void test_pair(List list, std::uint32_t i, std::uint32_t j, std::vector<Match>& out, const Earlier* e) const {
     switch (list) {
       case kByTurn:
-        if (!reused(*e, list, i, j, false, out)) pairs_.try_pair(i, j, 1.0, out, side);
+        if (!reused(*e, list, i, j, false, out)) pairs_.try_pair(i, j, 1.0, out);
         if (o_.scaling_ && !reused(*e, list, i, j, true, out)) pairs_.try_corner_scaling(i, j, out);
         return;
       case kByCurvature:
-        if (!reused(*e, list, i, j, false, out)) pairs_.try_pair(i, j, 1.0, out, side);
+        if (!reused(*e, list, i, j, false, out)) pairs_.try_pair(i, j, 1.0, out);
         return;
       case kBySlope: {
         if (reused(*e, list, i, j, true, out)) return;

@@ -241,10 +241,13 @@ std::vector<Candidate> Detector::cluster(SymmetryType type) const {
   return out;
 }
 
-bool Detector::inverted(SymmetryType type, const Affine& t) {
+bool Detector::inverted(SymmetryType type, const Affine& t) const {
   switch (type) {
     case SymmetryType::kReflection: return false;  // an involution
-    case SymmetryType::kRotation: return rotation_angle(t) < 0;
+    case SymmetryType::kRotation: {
+      const double angle = rotation_angle(t) * kDeg;
+      return angle < 0 && angle > -180.0 + o_.bandwidth_angle_;  // a half turn is an involution
+    }
     case SymmetryType::kTranslation: return t[4] < 0 || (t[4] == 0 && t[5] < 0);
     case SymmetryType::kScaling: return similarity_scale(t) < 1;
   }

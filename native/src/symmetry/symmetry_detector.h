@@ -105,8 +105,12 @@ class Detector {
   std::vector<Candidate> cluster(SymmetryType type) const;
 
   /// True when the canonical parameters of type `type` describe the inverse of `t` (rotations
-  /// by −θ, translations by −v, shrinking scalings): the match then runs from j to i.
-  static bool inverted(SymmetryType type, const Affine& t);
+  /// by −θ, translations by −v, shrinking scalings): the match then runs from j to i. A half
+  /// turn (within the angle bandwidth of ±180°) is its own inverse, as a reflection is: the sign
+  /// of its angle is rounding, and reading it would fold the matches of A onto B and of B onto
+  /// A into one direction (a pair of copies turned by 180° then looks like one motif mapped onto
+  /// another, one_pair).
+  bool inverted(SymmetryType type, const Affine& t) const;
 
   /// A mode whose matches all carry shapes onto other shapes that it does not carry on in turn
   /// (in the direction of the canonical map: no chain, no swap) maps one motif onto another: not
