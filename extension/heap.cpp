@@ -15,11 +15,11 @@ namespace vecsym {
 void prepare_heap(const HeapOptions& options) {
 #if defined(__GLIBC__)
   const std::size_t reserve = std::size_t(options.reserve_mb_) << 20;
-  // Blocks below a quarter of the reserve come from the heap (each block mapped apart was
-  // faulted in page by page and unmapped when freed); larger ones are still mapped apart, so
-  // that their address space goes back when they are freed (a limit on it, RLIMIT_AS, is a
-  // limit on the heap's growth too). Nothing is trimmed.
-  const std::size_t mapped = reserve / 4;
+  // Blocks below twice the reserve come from the heap (each block mapped apart was faulted in
+  // page by page and unmapped when freed: the wreath took 1,000 faults with a quarter of the
+  // reserve, 730 with twice); larger ones are still mapped apart, so that their address space
+  // goes back when they are freed. Nothing is trimmed.
+  const std::size_t mapped = 2 * reserve;
   mallopt(M_MMAP_THRESHOLD, int(mapped));
   mallopt(M_TRIM_THRESHOLD, int(4 * reserve));
   mallopt(M_TOP_PAD, int(reserve));
@@ -28,7 +28,7 @@ void prepare_heap(const HeapOptions& options) {
   // Growing the heap by `reserve` now (a block taken and given back: volatile, so that the
   // pair is not elided) puts the room to be marked between the first block and the break.
   void* volatile first = std::malloc(1);
-  void* volatile room = std::malloc(mapped / 2);
+  void* volatile room = std::malloc(reserve / 2);
   const auto begin = reinterpret_cast<std::uintptr_t>(first);
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
   std::free(room);

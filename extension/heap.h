@@ -15,7 +15,7 @@ struct HeapOptions {
 };
 
 /// Sets up glibc's allocator for one detection (a process that allocates, frees and exits):
-/// - blocks below a quarter of reserve_mb_ come from the one heap, which grows reserve_mb_ at
+/// - blocks below twice reserve_mb_ come from the one heap, which grows reserve_mb_ at
 ///   a time, is not trimmed before exit and is shared by all threads (one arena), so that
 ///   memory freed by one stage or thread is reused by the next instead of being mapped again;
 ///   larger blocks are mapped apart, as before, and give their address space back when freed;

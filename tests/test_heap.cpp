@@ -1,5 +1,5 @@
 // The process heap (extension/heap.h): prepare_heap() takes its reserve at once, gives nothing
-// back when a large block is freed, and serves blocks up to a quarter of it from the heap.
+// back when a large block is freed, and serves blocks up to twice it from the heap.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -30,7 +30,7 @@ TEST_CASE("prepare_heap takes its reserve at once and keeps it") {
   // A block larger than the default mmap threshold (128 KiB) comes from the heap, not from a
   // mapping of its own, and the heap keeps its room once it is freed (no trim).
   const std::size_t mapped_before = mallinfo2().hblkhd;
-  void* big = std::malloc(4u << 20);  // below a quarter of the reserve
+  void* big = std::malloc(4u << 20);  // below the reserve
   REQUIRE(big);
   std::memset(big, 1, 4u << 20);
   CHECK(mallinfo2().hblkhd == mapped_before);
