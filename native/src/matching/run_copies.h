@@ -3,8 +3,8 @@
 /// data placed again (pasted and turned, a wreath's sprigs, a border's tiles). Sampling is
 /// congruence invariant (sampling.h: closed runs start at a corner or the largest curvature), so
 /// the k-th sample of a copy is the image of the k-th sample of its original, and every test of
-/// matching (§4.3) reads the same numbers moved. Matching tests the originals and carries their
-/// outcomes onto the copies (matching.cpp). Private to matching.
+/// matching (§4.3) reads the same numbers moved. Matching tests each pair once as the pair of
+/// originals it repeats and moves its outcomes onto the copies (matching.cpp). Private to matching.
 #include <cstdint>
 #include <vector>
 
