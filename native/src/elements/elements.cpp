@@ -45,6 +45,9 @@ constexpr int kRefitRounds = 3;
 /// rounding, where a factor alone leaves the order to the last digits.
 constexpr double kMirrorBias = 1.5;
 constexpr double kMirrorFloor = 1e-6;
+/// A correspondence that carries each sample onto its counterpart within this share of the
+/// tolerance is exact (refit()).
+constexpr double kExactShare = 1e-3;
 /// Failed growths tried from one sample at most (later matches of it are skipped).
 constexpr int kMaxAttempts = 4;
 /// Failed growths onto one element at most: later ones onto it are skipped (a star drawn as clones
@@ -436,8 +439,22 @@ class ElementFinder {
   }
 
   /// Least-squares refit of a correspondence's transform on the samples it carries, and how
-  /// badly it fits: rms residual plus the tolerance times the share of samples it misses.
+  /// badly it fits: rms residual plus the tolerance times the share of samples it misses. A
+  /// rigid transform that already carries every sample of the first element onto the sample in
+  /// the same place of the second within kExactShare of the tolerance (the same path data
+  /// placed again: the fit would only return it) is kept, with that rms.
   std::pair<Affine, double> refit(const Link& link) const {
+    const SampleSet &a = sets_[link.a_], &b = sets_[link.b_];
+    if (a.size() == b.size() && !a.empty() && !is_scaled(link.t_)) {
+      double sum = 0.0;
+      std::size_t k = 0;
+      for (; k < a.size(); ++k) {
+        const Point d = s_.point(a[k]) * link.t_ - s_.point(b[k]);
+        if (!(Geom::dot(d, d) <= kExactShare * kExactShare * tol_ * tol_)) break;
+        sum += Geom::dot(d, d);
+      }
+      if (k == a.size()) return {link.t_, std::sqrt(sum / double(a.size()))};
+    }
     // A match's scale comes from a ratio of curvatures (§4.3) and is rough; the lengths of the
     // two elements give it better. Start from that scale, the match's rotation, and the map of
     // centroid onto centroid.
