@@ -40,13 +40,11 @@ constexpr double kLengthTolerance = 0.15;
 constexpr double kScaledClass = 0.02;
 /// Iterations of the closest-point refit of a correspondence.
 constexpr int kRefitRounds = 3;
-/// Factor on a mirrored correspondence's misfit when ranked against rigid ones, and a floor
-/// added to it, a share of the tolerance: between exact copies of a symmetric motif both fit to
-/// rounding, where a factor alone leaves the order to the last digits.
+/// Factor on a mirrored correspondence's misfit when ranked against rigid ones, and a floor (a
+/// share of the tolerance): exact copies of a symmetric motif fit both ways to rounding.
 constexpr double kMirrorBias = 1.5;
 constexpr double kMirrorFloor = 1e-6;
-/// A correspondence that carries each sample onto its counterpart within this share of the
-/// tolerance is exact (refit()).
+/// Samples carried within this share of the tolerance onto their counterparts: in place.
 constexpr double kExactShare = 1e-3;
 /// Failed growths tried from one sample at most (later matches of it are skipped).
 constexpr int kMaxAttempts = 4;
@@ -337,10 +335,26 @@ class ElementFinder {
     return out;
   }
 
+  /// The rms distance at which rigid `t` carries each sample of `a` onto the sample in the same
+  /// place of `b`, when every one lies within kExactShare of the tolerance (the same path data
+  /// placed again); −1 otherwise.
+  double in_place(const SampleSet& a, const SampleSet& b, const Affine& t) const {
+    if (a.size() != b.size() || a.empty() || is_scaled(t)) return -1.0;
+    double sum = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const Point d = s_.point(a[k]) * t - s_.point(b[k]);
+      if (!(Geom::dot(d, d) <= kExactShare * kExactShare * tol_ * tol_)) return -1.0;
+      sum += Geom::dot(d, d);
+    }
+    return std::sqrt(sum / double(a.size()));
+  }
+
   /// Does t carry at least kCorrespondShare of `set`'s samples onto samples of element
-  /// `target`? The samples are tested until the answer is settled either way.
+  /// `target`? The samples are tested until the answer is settled either way; a set that t
+  /// carries in place onto the target's samples is (in_place).
   bool carries_onto(const SampleSet& set, const Affine& t, std::size_t target) const {
     if (set.empty()) return false;
+    if (in_place(set, sets_[target], t) >= 0) return true;
     const double n = double(set.size());
     std::size_t ok = 0;
     for (std::size_t k = 0; k < set.size(); ++k) {
@@ -439,22 +453,10 @@ class ElementFinder {
   }
 
   /// Least-squares refit of a correspondence's transform on the samples it carries, and how
-  /// badly it fits: rms residual plus the tolerance times the share of samples it misses. A
-  /// rigid transform that already carries every sample of the first element onto the sample in
-  /// the same place of the second within kExactShare of the tolerance (the same path data
-  /// placed again: the fit would only return it) is kept, with that rms.
+  /// badly it fits: rms residual plus the tolerance times the share of samples it misses. One
+  /// that carries its element in place (in_place: the fit would only return it) is kept.
   std::pair<Affine, double> refit(const Link& link) const {
-    const SampleSet &a = sets_[link.a_], &b = sets_[link.b_];
-    if (a.size() == b.size() && !a.empty() && !is_scaled(link.t_)) {
-      double sum = 0.0;
-      std::size_t k = 0;
-      for (; k < a.size(); ++k) {
-        const Point d = s_.point(a[k]) * link.t_ - s_.point(b[k]);
-        if (!(Geom::dot(d, d) <= kExactShare * kExactShare * tol_ * tol_)) break;
-        sum += Geom::dot(d, d);
-      }
-      if (k == a.size()) return {link.t_, std::sqrt(sum / double(a.size()))};
-    }
+    if (const double rms = in_place(sets_[link.a_], sets_[link.b_], link.t_); rms >= 0) return {link.t_, rms};
     // A match's scale comes from a ratio of curvatures (§4.3) and is rough; the lengths of the
     // two elements give it better. Start from that scale, the match's rotation, and the map of
     // centroid onto centroid.
