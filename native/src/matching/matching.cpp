@@ -184,8 +184,8 @@ class Matcher {
   /// between the originals may fall in one once moved: a turn of the leaf onto itself is the
   /// identity, which no space takes, and between two of its copies the map from one to the
   /// other); each source's candidates then take, in their order, their pairs' outcomes moved and
-  /// classified. The wreath's 100 leaves and veins are 9 path data: the pairs its 993 sources
-  /// name are about a fifth as many pairs of originals.
+  /// classified. The wreath's 100 leaves and veins are 9 path data: its 993 sources name 75
+  /// pairs of originals.
   struct Originals {
     std::vector<std::uint64_t> keys_;   ///< pair_key() of each pair of originals tested, sorted
     std::vector<std::size_t> first_;    ///< where each one's outcomes begin in refined_ (one more at the end)
@@ -255,6 +255,13 @@ class Matcher {
     return out;
   }
 
+  /// The scale a pair from the slope list is tested at (the ratio of curvatures: j is the larger
+  /// copy), or 0 when it is rigid or beyond max_scale_.
+  double slope_scale(std::uint32_t i, std::uint32_t j) const {
+    const double scale = std::abs(s_.curvature_[i]) / std::abs(s_.curvature_[j]);
+    return scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_ ? scale : 0.0;
+  }
+
   /// The hypotheses of one pair of originals that pass the test, refined, in the order
   /// test_pair() classifies them.
   void test_original_pair(std::uint64_t key, std::vector<Refined>& out) const {
@@ -269,11 +276,9 @@ class Matcher {
           if (const double scale = pairs_.corner_scale(i, j); scale > 0) add(pairs_.refined(i, j, scale, found));
         return;
       case kByCurvature: add(pairs_.refined(i, j, 1.0, found, true)); return;
-      case kBySlope: {
-        const double scale = std::abs(s_.curvature_[i]) / std::abs(s_.curvature_[j]);
-        if (scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_) add(pairs_.refined(i, j, scale, found));
+      case kBySlope:
+        if (const double scale = slope_scale(i, j); scale > 0) add(pairs_.refined(i, j, scale, found));
         return;
-      }
       case kLists: return;
     }
   }
@@ -352,8 +357,9 @@ class Matcher {
               test_pair(list, i, j, out, &e);
               continue;
             }
-            const auto it = std::lower_bound(tested.keys_.begin(), tested.keys_.end(), pair_key(list, oi, original_of(j)));
-            if (it == tested.keys_.end() || *it != pair_key(list, oi, original_of(j))) continue;  // cut by the deadline
+            const std::uint64_t key = pair_key(list, oi, original_of(j));
+            const auto it = std::lower_bound(tested.keys_.begin(), tested.keys_.end(), key);
+            if (it == tested.keys_.end() || *it != key) continue;  // cut by the deadline
             const auto at = std::size_t(it - tested.keys_.begin());
             const Affine& place = copies_.placement_[s_.run_[j]];
             for (std::size_t r = tested.first_[at]; r < tested.first_[at + 1]; ++r) {
@@ -511,12 +517,10 @@ class Matcher {
       case kByCurvature:
         if (!reused(*e, list, i, j, false, out)) pairs_.try_pair(i, j, 1.0, out);
         return;
-      case kBySlope: {
+      case kBySlope:
         if (reused(*e, list, i, j, true, out)) return;
-        const double scale = std::abs(s_.curvature_[i]) / std::abs(s_.curvature_[j]);
-        if (scale > 1.0 + o_.rigid_scale_tolerance_ && scale <= o_.max_scale_) pairs_.try_pair(i, j, scale, out);
+        if (const double scale = slope_scale(i, j); scale > 0) pairs_.try_pair(i, j, scale, out);
         return;
-      }
       case kLists: return;
     }
   }
